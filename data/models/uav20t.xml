@@ -1,0 +1,106 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Default model: a 20 t carrier UAV on an electromagnetic catapult.
+  Sources and the reasoning behind each value: ../shared/reference/parameters.md
+  (S = sourced, A = assumed so that the set hangs together). Units are written
+  with every value; body axes: origin at the CG, x forward, y port, z up.
+-->
+<catapult_model version="1">
+  <!-- Mass and inertia include gear and wheels (A: F/A-18 radii of gyration). -->
+  <aircraft mass="20000 kg" Ixx="1.40e5 kg*m^2" Iyy="1.70e5 kg*m^2" Izz="2.95e5 kg*m^2" Ixz="0 kg*m^2">
+    <!-- Aerodynamics (Eq. 18): swept tailless, aspect ratio about 4 (A).
+         Table rows from CL0 0.05, CLalpha 3.2/rad, CLmax 1.1, CD0 0.035 + 0.10 CL^2, Cmalpha -0.2/rad. -->
+    <aero area="90 m^2" chord="5.3 m" span="18.9 m" air_density="1.225 kg/m^3"
+          CLde="0.50 /rad" Cmde="-0.40 /rad" Cmq="-2.0 /rad" elevator="-6 deg">
+      <point alpha="-10 deg" CL="-0.5085" CD="0.0609" Cm="0.0349"/>
+      <point alpha="-8 deg" CL="-0.3968" CD="0.0507" Cm="0.0279"/>
+      <point alpha="-6 deg" CL="-0.2851" CD="0.0431" Cm="0.0209"/>
+      <point alpha="-4 deg" CL="-0.1734" CD="0.0380" Cm="0.0140"/>
+      <point alpha="-2 deg" CL="-0.0617" CD="0.0354" Cm="0.0070"/>
+      <point alpha="0 deg" CL="0.0500" CD="0.0353" Cm="0.0000"/>
+      <point alpha="2 deg" CL="0.1617" CD="0.0376" Cm="-0.0070"/>
+      <point alpha="4 deg" CL="0.2734" CD="0.0425" Cm="-0.0140"/>
+      <point alpha="6 deg" CL="0.3851" CD="0.0498" Cm="-0.0209"/>
+      <point alpha="8 deg" CL="0.4968" CD="0.0597" Cm="-0.0279"/>
+      <point alpha="10 deg" CL="0.6085" CD="0.0720" Cm="-0.0349"/>
+      <point alpha="12 deg" CL="0.7202" CD="0.0869" Cm="-0.0419"/>
+      <point alpha="14 deg" CL="0.8319" CD="0.1042" Cm="-0.0489"/>
+      <point alpha="16 deg" CL="0.9436" CD="0.1240" Cm="-0.0559"/>
+      <point alpha="18 deg" CL="1.0553" CD="0.1464" Cm="-0.0628"/>
+      <point alpha="20 deg" CL="1.0581" CD="0.1679" Cm="-0.0698"/>
+      <point alpha="22 deg" CL="0.9883" CD="0.1885" Cm="-0.0768"/>
+      <point alpha="24 deg" CL="0.9185" CD="0.2101" Cm="-0.0838"/>
+      <point alpha="26 deg" CL="0.8487" CD="0.2327" Cm="-0.0908"/>
+      <point alpha="28 deg" CL="0.7789" CD="0.2562" Cm="-0.0977"/>
+      <point alpha="30 deg" CL="0.7091" CD="0.2807" Cm="-0.1047"/>
+    </aero>
+    <!-- One F100-class engine at full power (S), lapse 10 % per 100 m/s (A). -->
+    <engine thrust="71.2 kN" lapse="1.0e-3 s/m" thrust_angle="0 deg" x="-5.0 m" z="0.0 m"/>
+  </aircraft>
+
+  <!-- Nose gear: two-stage oleo, twin 22x6.6-10 tyres (size S, rest A).
+       Strut top at x 4.675 m: 15 % of the weight on the nose gear. -->
+  <gear name="nose" x="4.675 m" y="0 m" z="-0.20 m" length="1.293 m" rake="0 deg"
+        unsprung_mass="60 kg" wheels="2" wheel_spacing="0.25 m">
+    <oleo piston_area="0.0113 m^2" stroke="0.45 m" p0="0.90 MPa" V0="3.0 L"
+          p0_high="12.0 MPa" V0_high="2.2 L" gamma="1.1"
+          oil_density="850 kg/m^3" hydraulic_area="0.0113 m^2"
+          orifice_area="3.0e-4 m^2" Cd_compression="0.8" Cd_extension="0.8"
+          return_hydraulic_area="0.004 m^2" return_area_compression="0 m^2" return_area_extension="1.2e-4 m^2"
+          Cd_return_compression="0.7" Cd_return_extension="0.7"
+          friction_coefficient="0.10"/>
+    <tyre outer_radius="0.279 m" rim_radius="0.127 m" section_width="0.168 m" pressure="2.4 MPa"
+          stiffness="2.5 MN/m" stiffening_deflection="0.05 m" damping="3 kN*s/m"
+          rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.45 kg*m^2"/>
+  </gear>
+
+  <!-- Main gear: single-stage oleo (Currey's 4:1 and 3:1 ratios), 30x11.5-14.5 tyres. -->
+  <gear name="main_left" x="-0.825 m" y="1.60 m" z="-0.30 m" length="1.272 m" rake="0 deg"
+        unsprung_mass="120 kg" wheels="1">
+    <oleo piston_area="0.0143 m^2" stroke="0.40 m" p0="1.46 MPa" V0="6.25 L" gamma="1.1"
+          oil_density="850 kg/m^3" hydraulic_area="0.0143 m^2"
+          orifice_area="4.0e-4 m^2" Cd_compression="0.8" Cd_extension="0.8"
+          return_hydraulic_area="0.005 m^2" return_area_compression="0 m^2" return_area_extension="2.0e-4 m^2"
+          Cd_return_compression="0.7" Cd_return_extension="0.7"
+          friction_coefficient="0.10"/>
+    <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
+          stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.2 kg*m^2"/>
+  </gear>
+  <gear name="main_right" x="-0.825 m" y="-1.60 m" z="-0.30 m" length="1.272 m" rake="0 deg"
+        unsprung_mass="120 kg" wheels="1">
+    <oleo piston_area="0.0143 m^2" stroke="0.40 m" p0="1.46 MPa" V0="6.25 L" gamma="1.1"
+          oil_density="850 kg/m^3" hydraulic_area="0.0143 m^2"
+          orifice_area="4.0e-4 m^2" Cd_compression="0.8" Cd_extension="0.8"
+          return_hydraulic_area="0.005 m^2" return_area_compression="0 m^2" return_area_extension="2.0e-4 m^2"
+          Cd_return_compression="0.7" Cd_return_extension="0.7"
+          friction_coefficient="0.10"/>
+    <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
+          stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.2 kg*m^2"/>
+  </gear>
+
+  <!-- Launch bar pinned to the nose gear piston; the angle is the bar's angle to the
+       deck in the tensioned hook-up (S: seed paper, 35 deg; studies 35-50 deg). -->
+  <launch_bar angle="35 deg" length="0.90 m" mass="40 kg" pivot_x="0.25 m" pivot_z="0.55 m"/>
+
+  <!-- Holdback: nose gear fitting to a deck anchor; the release element is the necked
+       breaking pin, steel by default (yield S: seed; rest A). -->
+  <holdback fitting_x="-0.20 m" fitting_z="0.15 m" length="1.2 m" bar_stiffness="1.0e8 N/m">
+    <release_element material="steel" neck_diameter="20 mm" neck_length="25 mm"
+                     density="7850 kg/m^3" E="205 GPa" nu="0.29" yield="450 MPa" ultimate="585 MPa"
+                     hardening="450 MPa" fracture_strain="0.30" removal_time="1 ms"/>
+  </holdback>
+
+  <!-- EMALS-like catapult (S: stroke, track, voltage; A: motor constants). -->
+  <catapult power_stroke="91 m" track_length="103 m" shuttle_mass="3000 kg" end_speed="75 m/s">
+    <motor blocks="8" phases="3" pole_pitch="0.08 m" flux_linkage="0.20 Wb" resistance="5 mOhm"
+           inductance="20 uH" voltage_limit="1520 V" power_limit="60 MW"/>
+    <profile take_tension="40 kN" fire_time="0.2 s" rise_time="0.2 s"/>
+    <brake force="1.0 MN"/>
+  </catapult>
+
+  <deck wind_over_deck="0 kn" bow_x="110 m" bow_radius="2 m"/>
+
+  <simulation t_end="5.0 s" output_interval="1 ms" accuracy="1e-5" max_step="2 ms" fidelity="reduced"/>
+</catapult_model>

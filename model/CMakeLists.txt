@@ -1,0 +1,11 @@
+add_library(model STATIC
+  builder.cpp
+  describe.cpp
+  editor.cpp
+  hookup.cpp
+  reader.cpp
+  schema.cpp
+  spec.cpp
+  units.cpp
+)
+target_link_libraries(model PUBLIC subsystems tinyxml2::tinyxml2 fmt::fmt)

@@ -1,0 +1,190 @@
+#include "model/builder.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "model/errors.h"
+
+namespace catapult {
+
+using namespace SimTK;
+
+namespace {
+
+// Slider frames: x of the mobilizer frame along the strut axis, pointing up
+// (compression); with rake r the axis is (−sin r, 0, cos r) in body axes.
+Rotation strutFrame(double rake) { return Rotation(-Pi / 2 - rake, YAxis); }
+// Pin frames: z of the mobilizer frame along body y (axles, launch bar pivot).
+Rotation axleFrame() { return Rotation(-Pi / 2, XAxis); }
+
+UnitVec3 strutAxis(double rake) { return UnitVec3(-std::sin(rake), 0, std::cos(rake)); }
+
+Vec3 axleExtended(const GearSpec& g) {
+    return Vec3(g.x, g.y, g.z) - g.length * Vec3(strutAxis(g.rake));
+}
+
+}  // namespace
+
+double launchSettingHoldForce(const ModelSpec& spec) {
+    const auto& c = spec.catapult;
+    const double m = spec.aircraft.mass + c.shuttle_mass;
+    // ½·m·v² = F_hold·S + T₀·S, the rise neglected.
+    return std::max(0.5 * m * c.end_speed * c.end_speed / c.power_stroke -
+                        spec.aircraft.engine.static_thrust,
+                    c.profile.take_tension);
+}
+
+LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
+                         const std::function<void(LaunchModel&)>& extend)
+    : spec(s), options(o), matter(system), forces(system),
+      gravity(forces, matter, -ZAxis, s.deck.gravity) {
+    const auto& ac = spec.aircraft;
+
+    // Mass budget: the fuselage carries what the gear, wheels and bar do not;
+    // its mass centre is placed so that the aircraft's CG is the body origin
+    // with the struts fully extended.
+    double m_other = spec.launch_bar.mass;
+    Vec3 mr_other(0);
+    for (const GearSpec& g : spec.gears) {
+        const double m_g = g.unsprung_mass + g.wheels * g.tyre.mass;
+        m_other += m_g;
+        mr_other += m_g * axleExtended(g);
+    }
+    fuselage_mass = ac.mass - m_other;
+    if (fuselage_mass <= 0) throw InputError(spec.source, 0, fmt::format("<aircraft> attribute 'mass': {} kg does not exceed the gear, wheel and launch bar masses ({} kg)",
+        ac.mass, m_other));
+    const Vec3 com_fus = -mr_other / fuselage_mass;
+    // The given inertia is the aircraft's about its CG; it is used for the
+    // fuselage as a whole (the gear's share, about 1 %, is not subtracted).
+    Inertia I_cg(Vec3(ac.Ixx, ac.Iyy, ac.Izz), Vec3(0, -ac.Ixz, 0));
+    Body::Rigid fus_body(MassProperties(fuselage_mass, com_fus,
+                                        I_cg.shiftFromMassCenter(com_fus, fuselage_mass)));
+    fuselage = MobilizedBody::Free(matter.Ground(), Transform(), fus_body, Transform());
+
+    // Gears.
+    for (const GearSpec& g : spec.gears) {
+        const double m = g.unsprung_mass;
+        Body::Rigid piston_body(MassProperties(m, Vec3(0), Inertia(m * 0.04)));
+        MobilizedBody::Slider piston(fuselage, Transform(strutFrame(g.rake), axleExtended(g)),
+                                     piston_body, Transform(strutFrame(g.rake), Vec3(0)));
+        pistons.push_back(piston);
+        std::vector<MobilizedBody> ws;
+        const double Iz = g.tyre.spin_inertia, Ix = 0.5 * Iz + 1e-3;
+        for (int i = 0; i < g.wheels; ++i) {
+            const double y = (g.wheels == 1) ? 0.0 : (i == 0 ? 0.5 : -0.5) * g.wheel_spacing;
+            Body::Rigid wheel_body(MassProperties(g.tyre.mass, Vec3(0), Inertia(Ix, Ix, Iz)));
+            ws.push_back(MobilizedBody::Pin(piston, Transform(axleFrame(), Vec3(0, y, 0)), wheel_body,
+                                            Transform()));
+        }
+        wheels.push_back(ws);
+    }
+
+    // Shuttle on the track and the launch bar on the nose piston.
+    const auto& lb = spec.launch_bar;
+    Body::Rigid shuttle_body(MassProperties(spec.catapult.shuttle_mass, Vec3(0), Inertia(1.0)));
+    shuttle = MobilizedBody::Slider(matter.Ground(), Transform(Vec3(0, 0, o.tow_height)),
+                                    shuttle_body, Transform());
+    const double L = lb.length, mb = lb.mass;
+    Inertia I_bar = Inertia(Vec3(1e-3 * mb, mb * L * L / 12, mb * L * L / 12))
+                        .shiftFromMassCenter(Vec3(L / 2, 0, 0), mb);
+    pivot_P = Vec3(lb.pivot_x, 0, lb.pivot_z);
+    launch_bar = MobilizedBody::Pin(pistons[0], Transform(axleFrame(), pivot_P),
+                                    Body::Rigid(MassProperties(mb, Vec3(L / 2, 0, 0), I_bar)),
+                                    Transform());
+    engagement = Constraint::Ball(launch_bar, Vec3(L, 0, 0), shuttle, Vec3(0));
+
+    // Force elements.
+    const DeckSurface deck{spec.deck.bow_x, spec.deck.bow_radius};
+    auto* hb = new HoldbackForce(forces, pistons[0],
+                                 Vec3(spec.holdback.fitting_x, 0, spec.holdback.fitting_z),
+                                 spec.holdback.element);
+    Force::Custom(forces, hb);
+    holdback = hb;
+
+    ThrustProfileParams profile = spec.catapult.profile;
+    if (profile.hold_force <= 0) profile.hold_force = launchSettingHoldForce(spec);
+    if (!o.take_tension) profile.take_tension = 0;
+    auto* cat = new CatapultForce(forces, shuttle, spec.catapult.motor, profile, spec.catapult.brake);
+    Force::Custom(forces, cat);
+    catapult = cat;
+
+    EngineParams engine = ac.engine;
+    if (!o.thrust) engine.static_thrust = 0;
+    auto* af = new AirframeForce(forces, fuselage, ac.aero, engine, spec.deck.wind_over_deck);
+    Force::Custom(forces, af);
+    airframe = af;
+
+    for (std::size_t i = 0; i < spec.gears.size(); ++i) {
+        const GearSpec& g = spec.gears[i];
+        std::function<Vec3(const State&)> extra;
+        if (i == 0) {
+            // Bearing side load on the nose strut: the holdback and the launch
+            // bar, whose tension is taken from the catapult force (shuttle
+            // inertia neglected) so that no constraint force enters a force law.
+            extra = [this](const State& st) {
+                Vec3 F = holdback->report(st).force_on_fitting_G;
+                if (engaged(st)) {
+                    const double phi = launchBarAngle(st);
+                    const double T = catapult->report(st).force / std::max(std::cos(phi), 0.1);
+                    F += T * Vec3(std::cos(phi), 0, -std::sin(phi));
+                }
+                return F;
+            };
+        }
+        auto* gf = new GearForce(g.name, forces, fuselage, pistons[i], wheels[i], strutAxis(g.rake),
+                                 g.oleo, g.tyre, deck, extra);
+        Force::Custom(forces, gf);
+        gears.push_back(gf);
+    }
+
+    auto* rd = new RelaxationDamper(forces, matter, 20.0);
+    Force::Custom(forces, rd);
+    relax = rd;
+
+    if (extend) extend(*this);
+    system.realizeTopology();
+}
+
+State transferState(const LaunchModel& to, const LaunchModel& from, const State& s) {
+    State t = to.system.getDefaultState();
+    t.setTime(s.getTime());
+    t.updQ() = s.getQ();
+    t.updU() = s.getU();
+    t.updZ() = s.getZ();
+    to.holdback->setGeometry(t, from.holdback->geometry(s));
+    to.holdback->setHistory(t, from.holdback->history(s));
+    return t;
+}
+
+double LaunchModel::launchBarAngle(const State& s) const {
+    const Vec3 p = launch_bar.getBodyOriginLocation(s);
+    const Vec3 tip = launch_bar.findStationLocationInGround(s, Vec3(spec.launch_bar.length, 0, 0));
+    return std::atan2(p[2] - tip[2], tip[0] - p[0]);
+}
+
+double LaunchModel::launchBarForce(const State& s) const {
+    if (!engaged(s)) return 0.0;
+    // Force of the shuttle on the bar tip (body 1 is the bar), in the bar frame;
+    // tension pulls the tip away from the pivot, along the bar's +x.
+    return engagement.getBallReactionForceOnBody1(s)[0];
+}
+
+double LaunchModel::gravityEnergy(const State& s) const {
+    const double g = spec.deck.gravity;
+    double E = 0;
+    for (MobilizedBodyIndex i(1); i < matter.getNumBodies(); ++i) {
+        const MobilizedBody& b = matter.getMobilizedBody(i);
+        E += b.getBodyMass(s) * g * b.findMassCenterLocationInGround(s)[2];
+    }
+    return E;
+}
+
+double LaunchModel::storedEnergy(const State& s) const {
+    double E = holdback->report(s).element.elastic_energy;
+    for (const GearForce* g : gears) E += g->report(s).stored_energy;
+    return E;
+}
+
+}  // namespace catapult

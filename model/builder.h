@@ -1,0 +1,98 @@
+#pragma once
+/// Turns a ModelSpec into the Simbody multibody system of architecture.md:
+///   fuselage (Free, on the deck) ─┬─ gear piston (Slider along the strut) ── wheel(s) (Pin)
+///                                 │    └ nose piston ── launch bar (Pin) ══ Ball ══ shuttle
+///   deck ── shuttle (Slider along X)                     holdback: piston fitting ─ deck anchor
+/// and solves the tensioned hook-up: every constraint assembled, the launch
+/// bar at its specified angle, the aircraft in static equilibrium under full
+/// thrust, take-tension and the holdback, all before t = 0.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "model/spec.h"
+#include "subsystems/airframe_force.h"
+#include "subsystems/catapult_force.h"
+#include "subsystems/gear_force.h"
+#include "subsystems/holdback_force.h"
+#include "subsystems/relaxation_damper.h"
+
+namespace catapult {
+
+/// Options for the pre-launch phases (used while solving the hook-up).
+struct BuildOptions {
+    double tow_height = 0.2;     ///< shuttle engagement point above the deck, m
+    bool thrust = true;          ///< engine at full power
+    bool take_tension = true;    ///< shuttle pre-tension applied
+};
+
+class LaunchModel {
+public:
+    /// extend: called before the topology is realized, e.g. to add the
+    /// launch driver's event handlers to the system.
+    LaunchModel(const ModelSpec& spec, const BuildOptions& options,
+                const std::function<void(LaunchModel&)>& extend = {});
+    LaunchModel(const LaunchModel&) = delete;
+    LaunchModel& operator=(const LaunchModel&) = delete;
+
+    ModelSpec spec;
+    BuildOptions options;
+    SimTK::MultibodySystem system;
+    SimTK::SimbodyMatterSubsystem matter;
+    SimTK::GeneralForceSubsystem forces;
+    SimTK::Force::Gravity gravity;
+
+    SimTK::MobilizedBody::Free fuselage;
+    std::vector<SimTK::MobilizedBody::Slider> pistons;       ///< per gear
+    std::vector<std::vector<SimTK::MobilizedBody>> wheels;   ///< per gear
+    SimTK::MobilizedBody::Slider shuttle;
+    SimTK::MobilizedBody::Pin launch_bar;
+    SimTK::Constraint::Ball engagement;
+
+    std::vector<const GearForce*> gears;  ///< nose, main_left, main_right
+    const HoldbackForce* holdback = nullptr;
+    const CatapultForce* catapult = nullptr;
+    const AirframeForce* airframe = nullptr;
+    const RelaxationDamper* relax = nullptr;
+
+    SimTK::Vec3 pivot_P;          ///< launch bar pivot on the nose piston
+    double fuselage_mass = 0;
+
+    /// Launch bar angle to the deck (rad) and its axial force (N, tension +;
+    /// needs Acceleration stage).
+    double launchBarAngle(const SimTK::State& s) const;
+    double launchBarForce(const SimTK::State& s) const;
+    bool engaged(const SimTK::State& s) const { return !engagement.isDisabled(s); }
+    /// Potential energy of gravity, J (zero at the deck).
+    double gravityEnergy(const SimTK::State& s) const;
+    /// Elastic energy stored in struts, tyres and the holdback, J.
+    double storedEnergy(const SimTK::State& s) const;
+};
+
+/// The tensioned hook-up: the model and its state at t = 0.
+struct Hookup {
+    std::unique_ptr<LaunchModel> model;
+    SimTK::State state;
+    double tow_height = 0;        ///< m
+    double shuttle_start = 0;     ///< shuttle coordinate at t = 0, m
+    int iterations = 0;
+};
+
+/// Copy the mechanical state (q, u, z) and the holdback's geometry and
+/// history from a state of another LaunchModel of the same spec.
+SimTK::State transferState(const LaunchModel& to, const LaunchModel& from, const SimTK::State& s);
+
+/// Solve the hook-up; throws InputError when the launch bar angle cannot be
+/// assembled and std::runtime_error when the static solve fails.
+Hookup solveHookup(const ModelSpec& spec);
+
+/// Hold force of the catapult's launch setting: the constant force that, with
+/// the nominal static thrust, gives the commanded end speed over the power
+/// stroke to the aircraft and shuttle (no losses counted, as a launch officer's
+/// setting).
+double launchSettingHoldForce(const ModelSpec& spec);
+
+}  // namespace catapult

@@ -1,0 +1,86 @@
+#pragma once
+/// The model file: reading it into a validated ModelSpec (SI), and editing it
+/// by model path without disturbing anything else in the file.
+///
+/// Model paths (interfaces.md): `ELEMENT[/CHILD...][@ATTRIBUTE]` below the
+/// root `catapult_model` (which is implicit); `NAME[KEY]` picks the child NAME
+/// whose `name` attribute is KEY (`gear[nose]/oleo@orifice_area`); for
+/// repeated elements without a name, `NAME[N]` picks the N-th (1-based,
+/// `aircraft/aero/point[3]@CL`). `@version` is the root's attribute.
+///
+/// All errors in the file, a path or a value are InputError (exit status 2)
+/// naming the file, the line, the element and what is allowed.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/errors.h"
+#include "model/spec.h"
+
+namespace tinyxml2 {
+class XMLDocument;
+}
+
+namespace catapult {
+
+/// A model file: its raw text and the XML parse of that text. Edits change
+/// the raw text in place, so comments, attribute order, line breaks and
+/// indentation survive byte for byte.
+class ModelDocument {
+public:
+    /// Reads and parses `path`. Throws InputError when it cannot be read or is
+    /// not well-formed XML (with the parser's line).
+    static ModelDocument load(const std::string& path);
+    /// Parses `text`; `name` stands for the file in messages.
+    static ModelDocument parse(const std::string& text, const std::string& name);
+
+    ModelDocument(const ModelDocument& other);
+    ModelDocument& operator=(const ModelDocument& other);
+    ModelDocument(ModelDocument&&) noexcept;
+    ModelDocument& operator=(ModelDocument&&) noexcept;
+    ~ModelDocument();
+
+    /// The value at `path` as written in the file ("3.0e-4 m^2"); for an
+    /// absent attribute its default in the display unit; for an element path
+    /// the element as XML. Throws InputError for a path the schema does not
+    /// know or the file does not have.
+    std::string get(const std::string& path) const;
+
+    /// Writes `value` (as given, e.g. "45deg") to the attribute at `path`
+    /// after checking it against the schema (unit dimension, range, choices).
+    /// Only the value's characters change; an absent attribute is added at the
+    /// end of the element's start tag. Throws InputError (nothing changed).
+    void set(const std::string& path, const std::string& value);
+
+    /// The file's text, edits included.
+    const std::string& text() const { return text_; }
+    /// The name used in messages (the path it was loaded from).
+    const std::string& name() const { return name_; }
+    /// The parse of text().
+    const tinyxml2::XMLDocument& xml() const { return *xml_; }
+
+    /// Writes text() to `path` through a temporary file and a rename, so the
+    /// file is never half-written. Throws std::runtime_error on I/O failure.
+    void save(const std::string& path) const;
+
+private:
+    ModelDocument(std::string text, std::string name);
+
+    std::string text_;
+    std::string name_;
+    std::unique_ptr<tinyxml2::XMLDocument> xml_;
+};
+
+/// The model in SI with every attribute, unit and range checked, and the
+/// cross-field rules (ultimate >= yield, rim inside the tyre, track at least
+/// the power stroke, ...). Throws InputError with file and line.
+ModelSpec readModel(const ModelDocument& document);
+
+/// Loads `path`, applies each override `PATH=VALUE` with set() in order, and
+/// reads the result. A bad override throws InputError naming it.
+ModelSpec loadModel(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Applies overrides `PATH=VALUE` to `document` (as loadModel does).
+void applyOverrides(ModelDocument& document, const std::vector<std::string>& overrides);
+
+}  // namespace catapult

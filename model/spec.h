@@ -1,0 +1,96 @@
+#pragma once
+/// The model description: plain structs in SI units (m, kg, s, N, Pa, rad).
+/// Filled by the XML reader (model/reader.h), consumed by the builder
+/// (model/builder.h). Body axes B: origin at the CG, x forward, y port, z up.
+#include <string>
+#include <vector>
+
+#include "subsystems/aerodynamics.h"
+#include "subsystems/analytic_tyre.h"
+#include "subsystems/linear_motor.h"
+#include "subsystems/oleo_strut.h"
+#include "subsystems/release_element.h"
+
+namespace catapult {
+
+struct AircraftSpec {
+    double mass = 20000;              ///< total, gear and wheels included, kg
+    double Ixx = 1.40e5, Iyy = 1.70e5, Izz = 2.95e5, Ixz = 0;  ///< about the CG, kg·m²
+    AeroParams aero;
+    EngineParams engine;
+};
+
+struct GearSpec {
+    std::string name;                 ///< nose, main_left, main_right
+    double x = 0, y = 0, z = 0;       ///< strut top (attachment) in body axes, m
+    double length = 1.5;              ///< attachment to axle, fully extended, along the strut, m
+    double rake = 0;                  ///< strut axis tilt from body −z, top leaning aft positive, rad
+    double unsprung_mass = 60;        ///< piston, axle, brakes (wheels excluded), kg
+    int wheels = 1;                   ///< 1 or 2 (twin, on either side of the axle centre)
+    double wheel_spacing = 0.0;       ///< distance between twin wheel centres, m
+    OleoStrutParams oleo;
+    AnalyticTyreParams tyre;
+};
+
+struct LaunchBarSpec {
+    double length = 0.90;             ///< pivot to shuttle engagement, m
+    double mass = 0.40e2;             ///< kg
+    double angle = 0.6108652;         ///< to the deck in the tensioned hook-up, rad
+    double pivot_x = 0.25;            ///< pivot ahead of the nose axle, along body x, m
+    double pivot_z = 0.0;             ///< pivot above the nose axle, m
+    double retract_stiffness = 2.0e4; ///< uplock spring after separation, N·m/rad
+    double retract_damping = 2.0e3;   ///< N·m·s/rad
+};
+
+/// The holdback runs from the fitting on the nose gear piston aft and down to
+/// an anchor on the deck; its angle follows from the hook-up geometry.
+struct HoldbackSpec {
+    double fitting_x = -0.20;         ///< holdback fitting behind the nose axle, m
+    double fitting_z = 0.05;          ///< above the nose axle, m
+    double length = 1.2;              ///< fitting to the deck anchor (on the deck, aft), m
+    ReleaseElementParams element;
+};
+
+struct CatapultSpec {
+    double power_stroke = 91.0;       ///< m
+    double track_length = 103.0;      ///< m (brake run beyond the power stroke)
+    double shuttle_mass = 3000;       ///< kg
+    double end_speed = 75.0;          ///< launch setting: commanded end speed, m/s
+    double shuttle_friction = 0.0;    ///< shuttle rolling resistance, N
+    LinearMotorParams motor;
+    ThrustProfileParams profile;      ///< hold_force set from end_speed if hold_force ≤ 0
+    ShuttleBrakeParams brake;
+};
+
+struct DeckSpec {
+    double wind_over_deck = 0;        ///< headwind along the track, m/s
+    double bow_x = 110.0;             ///< bow edge, deck X (from the CG at hook-up), m
+    double bow_radius = 2.0;          ///< rounding of the bow edge, m
+    double gravity = 9.80665;         ///< m/s²
+};
+
+enum class Fidelity { Reduced, Full };
+
+struct SimulationSpec {
+    double t_end = 5.0;               ///< s
+    double output_interval = 1e-3;    ///< s
+    double accuracy = 1e-5;           ///< integrator relative accuracy
+    double max_step = 2e-3;           ///< s
+    Fidelity fidelity = Fidelity::Reduced;
+    double settle_time = 3.0;         ///< pseudo-time for the static pre-solve, s
+};
+
+struct ModelSpec {
+    std::string source;               ///< file the model came from (for messages)
+    AircraftSpec aircraft;
+    std::vector<GearSpec> gears;      ///< nose first, then main_left, main_right
+    LaunchBarSpec launch_bar;
+    HoldbackSpec holdback;
+    CatapultSpec catapult;
+    DeckSpec deck;
+    SimulationSpec simulation;
+
+    const GearSpec& gear(const std::string& name) const;
+};
+
+}  // namespace catapult

@@ -1,0 +1,89 @@
+#!/usr/bin/env bash
+# Times the default reduced-fidelity launch as a whole process (start-up,
+# model reading, assembly, the run, the outputs): 5 runs, min and median wall
+# time, then the run's own figures from summary.json and the rates derived
+# from them. Extra arguments go to `catapult run`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+source scripts/setup.sh
+catapult_install_packages
+build
+catapult_find_python
+
+tmp="$(mktemp -d)"
+trap 'rm -rf "$tmp"' EXIT
+
+"$CATAPULT_PYTHON" - "$tmp" "$@" <<'PY'
+import json
+import math
+import os
+import statistics
+import subprocess
+import sys
+import time
+
+REPEATS = 5
+tmp = sys.argv[1]
+extra = sys.argv[2:]
+model = "data/models/uav20t.xml"
+
+times = []
+out = None
+for i in range(REPEATS):
+    out = os.path.join(tmp, f"run{i + 1}")
+    cmd = ["build/catapult", "run", model, "--fidelity", "reduced", "--quiet",
+           "--out", out] + extra
+    t0 = time.perf_counter()
+    rc = subprocess.call(cmd)
+    dt = time.perf_counter() - t0
+    if rc != 0:
+        print(f"bench: run {i + 1} failed with exit status {rc}", file=sys.stderr)
+        sys.exit(rc)
+    times.append(dt)
+    print(f"run {i + 1}: {dt:.3f} s", flush=True)
+
+t_min = min(times)
+t_med = statistics.median(times)
+print()
+print(f"process wall time over {REPEATS} runs: min {t_min:.3f} s, median {t_med:.3f} s")
+
+summary = {}
+path = os.path.join(out, "summary.json")
+try:
+    with open(path) as f:
+        summary = json.load(f)
+except (OSError, ValueError) as e:
+    print(f"bench: cannot read {path}: {e}", file=sys.stderr)
+
+
+def number(key):
+    v = summary.get(key)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        return None
+    return float(v)
+
+
+def show(v, fmt="{:.6g}"):
+    return "n/a" if v is None else fmt.format(v)
+
+
+def ratio(a, b):
+    return None if a is None or b is None or b == 0 else a / b
+
+
+print()
+print("from summary.json of the last run:")
+for key in ("wall_time_s", "steps", "realizations", "simulated_time_s"):
+    print(f"  {key:<18} {show(number(key))}")
+
+wall = number("wall_time_s")
+steps = number("steps")
+real = number("realizations")
+sim = number("simulated_time_s")
+print()
+print("derived:")
+print(f"  steps per simulated second         {show(ratio(steps, sim))}")
+print(f"  realizations per simulated second  {show(ratio(real, sim))}")
+print(f"  real-time factor (sim / run wall)  {show(ratio(sim, wall))}")
+print(f"  real-time factor (sim / median process wall)  {show(ratio(sim, t_med))}")
+PY

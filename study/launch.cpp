@@ -1,0 +1,385 @@
+#include "study/launch.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "model/builder.h"
+#include "model/errors.h"
+
+namespace catapult {
+
+using namespace SimTK;
+
+std::size_t TimeSeries::index(const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) throw std::out_of_range("no time-series column " + name);
+    return static_cast<std::size_t>(it - columns.begin());
+}
+
+std::vector<double> TimeSeries::column(const std::string& name) const {
+    const std::size_t i = index(name);
+    std::vector<double> c;
+    c.reserve(rows.size());
+    for (const auto& r : rows) c.push_back(r[i]);
+    return c;
+}
+
+namespace {
+
+const double kDeg = 180.0 / SimTK::Pi;
+
+/// Times at which the events happened, filled by the handlers.
+struct EventLog {
+    std::optional<double> release, stroke_end, separation, liftoff;
+    std::vector<std::optional<double>> gear_liftoff;
+    double end_speed = 0, stroke_length = 0;
+    double event_energy_loss = 0;  // kinetic energy removed by impulsive events, J
+    std::vector<std::string> order;
+    void note(double t, const std::string& what) { order.push_back(fmt::format("{:.6f} {}", t, what)); }
+};
+
+double pitchOf(const Rotation& R) {
+    const Vec3 x = R.x();
+    return std::atan2(x[2], std::sqrt(x[0] * x[0] + x[1] * x[1]));
+}
+
+// Release: the neck strain reaches the fracture strain ε_m.
+class ReleaseWitness final : public TriggeredEventHandler {
+public:
+    ReleaseWitness(const LaunchModel& m, EventLog& log)
+        : TriggeredEventHandler(Stage::Position), m_(m), log_(log) {
+        getTriggerInfo().setTriggerOnFallingSignTransition(false);
+    }
+    Real getValue(const State& s) const override {
+        if (m_.holdback->history(s).failure_time >= 0) return 1.0;
+        return m_.holdback->report(s).element.strain - m_.spec.holdback.element.fracture_strain;
+    }
+    void handleEvent(State& s, Real, bool&) const override {
+        if (log_.release) return;
+        m_.holdback->markFailed(s, s.getTime());
+        log_.release = s.getTime();
+        log_.note(s.getTime(), "release");
+    }
+
+private:
+    const LaunchModel& m_;
+    EventLog& log_;
+};
+
+// End of the power stroke: the shuttle reaches the end of the stroke.
+class StrokeEndWitness final : public TriggeredEventHandler {
+public:
+    StrokeEndWitness(const LaunchModel& m, EventLog& log, double end)
+        : TriggeredEventHandler(Stage::Position), m_(m), log_(log), end_(end) {
+        getTriggerInfo().setTriggerOnFallingSignTransition(false);
+    }
+    Real getValue(const State& s) const override { return m_.shuttle.getOneQ(s, 0) - end_; }
+    void handleEvent(State& s, Real, bool&) const override {
+        if (m_.catapult->strokeEnded(s)) return;
+        m_.catapult->setStrokeEnded(s, true);
+        log_.stroke_end = s.getTime();
+        log_.note(s.getTime(), "stroke_end");
+    }
+
+private:
+    const LaunchModel& m_;
+    EventLog& log_;
+    double end_;
+};
+
+// Launch bar separation: once the shuttle brakes, the bar's tension falls
+// through zero and the bar leaves the shuttle (the constraint is disabled and
+// the bar is held by its uplock, a locked pin).
+class SeparationWitness final : public TriggeredEventHandler {
+public:
+    SeparationWitness(const LaunchModel& m, EventLog& log, double x0)
+        : TriggeredEventHandler(Stage::Acceleration), m_(m), log_(log), x0_(x0) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(false);
+    }
+    Real getValue(const State& s) const override {
+        if (!m_.engaged(s) || !m_.catapult->strokeEnded(s)) return 1.0;
+        return m_.launchBarForce(s) / m_.spec.aircraft.mass;  // scaled: N/kg
+    }
+    void handleEvent(State& s, Real accuracy, bool&) const override {
+        if (!m_.engaged(s)) return;
+        m_.system.realize(s, Stage::Velocity);
+        const double ke0 = m_.system.calcKineticEnergy(s);
+        log_.separation = s.getTime();
+        log_.end_speed = m_.fuselage.getBodyOriginVelocity(s)[0];
+        log_.stroke_length = m_.fuselage.getBodyOriginLocation(s)[0] - x0_;
+        m_.engagement.disable(s);
+        m_.launch_bar.lock(s, Motion::Velocity);
+        m_.system.realize(s, Stage::Velocity);
+        log_.event_energy_loss += ke0 - m_.system.calcKineticEnergy(s);
+        log_.note(s.getTime(), "separation");
+    }
+
+private:
+    const LaunchModel& m_;
+    EventLog& log_;
+    double x0_;
+};
+
+// Lift-off of one gear: its tyres' largest deflection falls through zero.
+class LiftoffWitness final : public TriggeredEventHandler {
+public:
+    LiftoffWitness(const LaunchModel& m, EventLog& log, std::size_t gear)
+        : TriggeredEventHandler(Stage::Position), m_(m), log_(log), gear_(gear) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(false);
+    }
+    Real getValue(const State& s) const override { return m_.gears[gear_]->report(s).max_deflection; }
+    void handleEvent(State& s, Real, bool&) const override {
+        if (!log_.gear_liftoff[gear_]) {
+            log_.gear_liftoff[gear_] = s.getTime();
+            log_.note(s.getTime(), "liftoff " + m_.gears[gear_]->name());
+        }
+        if (log_.liftoff) return;
+        for (const GearForce* g : m_.gears)
+            if (g->report(s).max_deflection > 0) return;
+        log_.liftoff = s.getTime();
+        log_.note(s.getTime(), "liftoff");
+    }
+
+private:
+    const LaunchModel& m_;
+    EventLog& log_;
+    std::size_t gear_;
+};
+
+// Energy books: total mechanical energy plus the work and dissipation
+// integrals; constant for an exact solution.
+struct EnergyBooks {
+    double ke = 0, pe = 0, stored = 0, w_motor = 0, w_thrust = 0, w_aero = 0, dissipated = 0;
+    double balance() const { return ke + pe + stored - w_motor - w_thrust - w_aero + dissipated; }
+};
+
+EnergyBooks energyBooks(const LaunchModel& m, const State& s, double event_loss) {
+    EnergyBooks e;
+    e.ke = m.system.calcKineticEnergy(s);
+    e.pe = m.gravityEnergy(s);
+    const CatapultReport c = m.catapult->report(s);
+    const AirframeReport a = m.airframe->report(s);
+    const HoldbackReport h = m.holdback->report(s);
+    e.w_motor = c.work_motor;
+    e.w_thrust = a.work_thrust;
+    e.w_aero = a.work_aero;
+    e.stored = 0;
+    e.dissipated = c.dissipated_brake + event_loss;
+    for (const GearForce* g : m.gears) {
+        const GearReport r = g->report(s);
+        e.stored += r.stored_energy;
+        e.dissipated += r.dissipated_strut + r.dissipated_tyre;
+    }
+    // Work done on the holdback: its elastic energy plus what it dissipated.
+    e.stored += h.work_in;
+    return e;
+}
+
+// The first mobilizer with a non-finite coordinate or speed, if any.
+std::string nonFinite(const LaunchModel& m, const State& s) {
+    for (MobilizedBodyIndex i(1); i < m.matter.getNumBodies(); ++i) {
+        const MobilizedBody& b = m.matter.getMobilizedBody(i);
+        for (int k = 0; k < b.getNumQ(s); ++k)
+            if (!std::isfinite(b.getOneQ(s, k))) return fmt::format("body {} coordinate {}", int(i), k);
+        for (int k = 0; k < b.getNumU(s); ++k)
+            if (!std::isfinite(b.getOneU(s, k))) return fmt::format("body {} speed {}", int(i), k);
+    }
+    for (int k = 0; k < s.getNZ(); ++k)
+        if (!std::isfinite(s.getZ()[k])) return fmt::format("force state {}", k);
+    return {};
+}
+
+std::string bodyName(const LaunchModel& m, const std::string& what) {
+    // Map "body N" to a component name for messages.
+    for (std::size_t g = 0; g < m.pistons.size(); ++g) {
+        if (what.rfind(fmt::format("body {} ", int(m.pistons[g].getMobilizedBodyIndex())), 0) == 0)
+            return "gear " + m.spec.gears[g].name + " strut";
+        for (const auto& w : m.wheels[g])
+            if (what.rfind(fmt::format("body {} ", int(w.getMobilizedBodyIndex())), 0) == 0)
+                return "gear " + m.spec.gears[g].name + " wheel";
+    }
+    if (what.rfind(fmt::format("body {} ", int(m.fuselage.getMobilizedBodyIndex())), 0) == 0) return "fuselage";
+    if (what.rfind(fmt::format("body {} ", int(m.shuttle.getMobilizedBodyIndex())), 0) == 0) return "shuttle";
+    if (what.rfind(fmt::format("body {} ", int(m.launch_bar.getMobilizedBodyIndex())), 0) == 0) return "launch bar";
+    return what;
+}
+
+const std::vector<std::string> kColumns = {
+    "t_s", "x_m", "h_m", "vx_mps", "vz_mps", "ax_mps2", "pitch_deg", "pitch_rate_dps",
+    "nlg_force_N", "mlg_force_N", "nlg_stroke_m", "mlg_stroke_m", "holdback_force_N",
+    "launch_bar_force_N", "catapult_force_N", "airspeed_mps", "alpha_deg",
+    // beyond the contract
+    "az_mps2", "mlg_left_force_N", "mlg_right_force_N", "mlg_left_stroke_m", "mlg_right_stroke_m",
+    "nlg_strut_force_N", "nlg_tyre_deflection_m", "mlg_tyre_deflection_m", "launch_bar_angle_deg",
+    "holdback_strain", "shuttle_x_m", "shuttle_v_mps", "brake_force_N", "motor_voltage_V",
+    "motor_current_A", "lift_N", "drag_N", "thrust_N", "energy_balance_J"};
+
+}  // namespace
+
+LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
+    const auto wall0 = std::chrono::steady_clock::now();
+    if (spec.simulation.fidelity == Fidelity::Full)
+        throw InputError(spec.source, 0,
+                         "<simulation> attribute 'fidelity': 'full' needs the FE tyres and FE pin, which "
+                         "this build does not have yet; allowed: reduced");
+
+    Hookup hook = solveHookup(spec);
+    EventLog log;
+    log.gear_liftoff.resize(spec.gears.size());
+    const double x0 = hook.model->fuselage.getBodyOriginLocation(hook.state)[0];
+    const double stroke_end_q = hook.shuttle_start + spec.catapult.power_stroke;
+
+    BuildOptions opt = hook.model->options;
+    LaunchModel m(spec, opt, [&](LaunchModel& lm) {
+        lm.system.addEventHandler(new ReleaseWitness(lm, log));
+        lm.system.addEventHandler(new StrokeEndWitness(lm, log, stroke_end_q));
+        lm.system.addEventHandler(new SeparationWitness(lm, log, x0));
+        for (std::size_t g = 0; g < lm.gears.size(); ++g)
+            lm.system.addEventHandler(new LiftoffWitness(lm, log, g));
+    });
+    State s = transferState(m, *hook.model, hook.state);
+
+    RungeKuttaMersonIntegrator integ(m.system);
+    integ.setAccuracy(spec.simulation.accuracy);
+    integ.setConstraintTolerance(1e-8);
+    integ.setMaximumStepSize(spec.simulation.max_step);
+    TimeStepper ts(m.system, integ);
+    ts.initialize(s);
+
+    LaunchResult res;
+    res.fidelity = "reduced";
+    res.series.columns = kColumns;
+    const double dt = spec.simulation.output_interval;
+    const int n_out = static_cast<int>(std::floor(spec.simulation.t_end / dt + 1e-9));
+    res.series.rows.reserve(n_out + 1);
+
+    m.system.realize(ts.getState(), Stage::Acceleration);
+    const double balance0 = energyBooks(m, ts.getState(), 0).balance();
+    double max_release_force = 0;
+    const bool tty = options.progress && isatty(fileno(stderr));
+
+    auto record = [&](const State& st) {
+        m.system.realize(st, Stage::Acceleration);
+        const Transform& X = m.fuselage.getBodyTransform(st);
+        const Vec3 v = m.fuselage.getBodyOriginVelocity(st);
+        const Vec3 a = m.fuselage.getBodyOriginAcceleration(st);
+        const Vec3 w = m.fuselage.getBodyAngularVelocity(st);
+        const GearReport n = m.gears[0]->report(st), l = m.gears[1]->report(st), r = m.gears[2]->report(st);
+        const HoldbackReport h = m.holdback->report(st);
+        const CatapultReport c = m.catapult->report(st);
+        const AirframeReport af = m.airframe->report(st);
+        max_release_force = std::max(max_release_force, h.element.force);
+        const double e_bal = energyBooks(m, st, log.event_energy_loss).balance() - balance0;
+        res.series.rows.push_back({
+            st.getTime(), X.p()[0] - x0, X.p()[2], v[0], v[2], a[0], pitchOf(X.R()) * kDeg,
+            -dot(w, Vec3(X.R().y())) * kDeg, n.normal, l.normal + r.normal, n.stroke,
+            0.5 * (l.stroke + r.stroke), h.element.force, m.launchBarForce(st), c.motor.force,
+            af.aero.airspeed, af.aero.alpha * kDeg, a[2], l.normal, r.normal, l.stroke, r.stroke,
+            n.strut.total(), std::max(0.0, n.max_deflection), std::max(0.0, 0.5 * (l.max_deflection + r.max_deflection)),
+            m.launchBarAngle(st) * kDeg, h.element.strain, c.travel - hook.shuttle_start, c.speed,
+            c.brake, c.motor.voltage, c.motor.current, af.aero.lift, af.aero.drag, af.thrust.thrust, e_bal});
+    };
+    auto check = [&](const State& st) {
+        const std::string bad = nonFinite(m, st);
+        if (!bad.empty())
+            throw RunError(fmt::format("{}: the state became NaN at t = {:.4f} s (divergence)",
+                                       bodyName(m, bad), st.getTime()));
+        m.system.realize(st, Stage::Position);
+        if (m.engaged(st)) {
+            const double err = m.engagement.getPositionErrors(st).norm();
+            if (err > 1e-4)
+                throw RunError(fmt::format("launch bar engagement: constraint violated by {:.3g} m at t = {:.4f} s",
+                                           err, st.getTime()));
+        }
+        const double h = m.fuselage.getBodyOriginLocation(st)[2];
+        if (std::abs(h) > 1e3 || m.fuselage.getBodyOriginVelocity(st).norm() > 1e3)
+            throw RunError(fmt::format("fuselage: diverged (height {:.3g} m) at t = {:.4f} s", h, st.getTime()));
+    };
+
+    record(ts.getState());
+    try {
+        for (int k = 1; k <= n_out; ++k) {
+            ts.stepTo(k * dt);
+            check(ts.getState());
+            record(ts.getState());
+            if (tty && k % 100 == 0) {
+                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+                std::fprintf(stderr, "\r  t = %.2f / %.2f s   wall %.1f s   ", k * dt, spec.simulation.t_end, wall);
+            }
+        }
+    } catch (const RunError&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw RunError(fmt::format("integrator: {} at t = {:.4f} s", e.what(), ts.getState().getTime()));
+    }
+    if (tty) std::fprintf(stderr, "\n");
+
+    const State& sf = ts.getState();
+    m.system.realize(sf, Stage::Acceleration);
+    const EnergyBooks eb = energyBooks(m, sf, log.event_energy_loss);
+
+    // Summary.
+    auto& S = res.summary;
+    const TimeSeries& ser = res.series;
+    const auto t = ser.column("t_s");
+    auto maxOf = [&](const std::string& c) {
+        const auto v = ser.column(c);
+        return *std::max_element(v.begin(), v.end());
+    };
+    S["release_time_s"] = log.release;
+    S["stroke_end_time_s"] = log.stroke_end;
+    S["separation_time_s"] = log.separation;
+    S["liftoff_time_s"] = log.liftoff;
+    S["nlg_liftoff_time_s"] = log.gear_liftoff[0];
+    S["end_speed_mps"] = log.separation ? std::optional<double>(log.end_speed) : std::nullopt;
+    S["stroke_length_m"] = log.separation ? std::optional<double>(log.stroke_length) : std::nullopt;
+    S["max_nlg_force_N"] = maxOf("nlg_force_N");
+    S["max_mlg_force_N"] = maxOf("mlg_force_N");
+    S["max_nlg_stroke_m"] = maxOf("nlg_stroke_m");
+    S["max_mlg_stroke_m"] = maxOf("mlg_stroke_m");
+    {
+        const auto p = ser.column("pitch_deg");
+        double mn = std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < t.size(); ++i)
+            if (t[i] <= 1.0 + 1e-12) mn = std::min(mn, p[i]);
+        S["min_pitch_deg_first_1s"] = mn;
+        S["pitch_deg_end"] = p.back();
+        if (log.stroke_end) {
+            const auto q = ser.column("pitch_rate_dps");
+            double mx = -std::numeric_limits<double>::infinity();
+            for (std::size_t i = 0; i < t.size(); ++i)
+                if (t[i] >= *log.stroke_end) mx = std::max(mx, q[i]);
+            S["max_pitch_rate_dps_after_stroke_end"] = std::isfinite(mx) ? std::optional<double>(mx) : std::nullopt;
+        } else {
+            S["max_pitch_rate_dps_after_stroke_end"] = std::nullopt;
+        }
+    }
+    S["release_load_N"] = max_release_force;
+    S["release_element_fracture_load_N"] = m.holdback->element().fractureForce();
+    S["hold_force_N"] = m.catapult->profile().hold_force;
+    S["tow_height_m"] = hook.tow_height;
+    S["hookup_holdback_force_N"] = ser.rows.front()[ser.index("holdback_force_N")];
+    S["hookup_nlg_stroke_m"] = ser.rows.front()[ser.index("nlg_stroke_m")];
+    S["climb_speed_end_mps"] = ser.rows.back()[ser.index("vz_mps")];
+    S["height_end_m"] = ser.rows.back()[ser.index("h_m")];
+    S["work_catapult_J"] = eb.w_motor;
+    S["work_thrust_J"] = eb.w_thrust;
+    S["work_aero_J"] = eb.w_aero;
+    S["dissipated_J"] = eb.dissipated;
+    S["energy_residual"] = std::abs(eb.balance() - balance0) / std::max(eb.w_motor, 1.0);
+    S["simulated_time_s"] = sf.getTime();
+    S["steps"] = integ.getNumStepsTaken();
+    S["realizations"] = integ.getNumRealizations();
+    S["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    res.events = log.order;
+    return res;
+}
+
+}  // namespace catapult

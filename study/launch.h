@@ -1,0 +1,44 @@
+#pragma once
+/// The launch driver: from the tensioned hook-up at t = 0 to the end of the
+/// run, with error-controlled integration and events located by witness
+/// functions (release, end of power stroke, launch bar separation, lift-off).
+#include <functional>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "model/spec.h"
+
+namespace catapult {
+
+/// A run that went wrong (divergence, NaN, violated constraint): exit 1.
+struct RunError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+struct TimeSeries {
+    std::vector<std::string> columns;           ///< names with units, e.g. "t_s"
+    std::vector<std::vector<double>> rows;
+    std::size_t index(const std::string& name) const;
+    std::vector<double> column(const std::string& name) const;
+};
+
+struct LaunchResult {
+    TimeSeries series;
+    /// Summary values by key (std::nullopt: did not happen); see interfaces.md.
+    std::map<std::string, std::optional<double>> summary;
+    std::string fidelity;
+    std::vector<std::string> events;            ///< "t name" in order of occurrence
+};
+
+struct LaunchOptions {
+    bool progress = false;                      ///< progress on stderr
+};
+
+/// Simulate the launch; throws RunError when the run fails and InputError
+/// (model/errors.h) when the model cannot be set up.
+LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options = {});
+
+}  // namespace catapult

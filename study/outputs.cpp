@@ -1,0 +1,70 @@
+#include "study/outputs.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+namespace catapult {
+
+namespace fs = std::filesystem;
+
+void writeFileAtomic(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary);
+        if (!f) throw std::runtime_error("cannot write " + tmp);
+        f << text;
+        if (!f.flush()) throw std::runtime_error("cannot write " + tmp);
+    }
+    fs::rename(tmp, path);
+}
+
+std::string summaryJson(const LaunchResult& r) {
+    static const char* kContract[] = {
+        "release_time_s", "stroke_end_time_s", "liftoff_time_s", "end_speed_mps", "stroke_length_m",
+        "max_nlg_force_N", "max_mlg_force_N", "max_nlg_stroke_m", "min_pitch_deg_first_1s",
+        "max_pitch_rate_dps_after_stroke_end", "pitch_deg_end", "energy_residual"};
+    nlohmann::ordered_json j;
+    auto put = [&](const std::string& k, const std::optional<double>& v) {
+        if (v) j[k] = *v;
+        else j[k] = nullptr;
+    };
+    for (const char* k : kContract) {
+        const auto it = r.summary.find(k);
+        put(k, it == r.summary.end() ? std::nullopt : it->second);
+    }
+    j["fidelity"] = r.fidelity;
+    const auto w = r.summary.find("wall_time_s");
+    put("wall_time_s", w == r.summary.end() ? std::nullopt : w->second);
+    for (const auto& [k, v] : r.summary)
+        if (!j.contains(k)) put(k, v);
+    j["events"] = r.events;
+    return j.dump(2) + "\n";
+}
+
+void writeRunFolder(const std::string& dir, const LaunchResult& r, const std::string& model_xml) {
+    fs::create_directories(dir);
+    std::string csv;
+    csv.reserve(r.series.rows.size() * r.series.columns.size() * 14);
+    for (std::size_t i = 0; i < r.series.columns.size(); ++i) {
+        if (i) csv += ',';
+        csv += r.series.columns[i];
+    }
+    csv += '\n';
+    for (const auto& row : r.series.rows) {
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            if (i) csv += ',';
+            csv += fmt::format("{:.9g}", row[i]);
+        }
+        csv += '\n';
+    }
+    writeFileAtomic(dir + "/timeseries.csv", csv);
+    writeFileAtomic(dir + "/model.xml", model_xml);
+    writeFileAtomic(dir + "/summary.json", summaryJson(r));
+}
+
+}  // namespace catapult

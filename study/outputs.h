@@ -1,0 +1,20 @@
+#pragma once
+/// Writing a run folder (interfaces.md): timeseries.csv, summary.json,
+/// model.xml. Every file is written to a temporary name and renamed, and only
+/// after the run succeeded, so a failed or killed run leaves nothing half
+/// written.
+#include <string>
+
+#include "study/launch.h"
+
+namespace catapult {
+
+void writeRunFolder(const std::string& dir, const LaunchResult& result, const std::string& model_xml);
+
+/// The summary as JSON text (keys of interfaces.md first).
+std::string summaryJson(const LaunchResult& result);
+
+/// Write text to path atomically (temporary file, then rename).
+void writeFileAtomic(const std::string& path, const std::string& text);
+
+}  // namespace catapult

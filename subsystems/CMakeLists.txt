@@ -1,0 +1,14 @@
+add_library(subsystems STATIC
+  aerodynamics.cpp
+  airframe_force.cpp
+  analytic_tyre.cpp
+  catapult_force.cpp
+  gear_force.cpp
+  holdback_force.cpp
+  linear_motor.cpp
+  oleo_strut.cpp
+  release_element.cpp
+)
+target_include_directories(subsystems PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(subsystems PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen)
+target_include_directories(subsystems SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

@@ -1,0 +1,93 @@
+#include "subsystems/gear_force.h"
+
+#include <cmath>
+
+namespace catapult {
+
+using namespace SimTK;
+
+GearForce::GearForce(std::string name, const GeneralForceSubsystem& forces,
+                     const MobilizedBody& fuselage, const MobilizedBody::Slider& piston,
+                     std::vector<MobilizedBody> wheels, const UnitVec3& axis_B,
+                     const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck,
+                     std::function<Vec3(const State&)> extra_load)
+    : name_(std::move(name)), forces_(forces), fuselage_(fuselage), piston_(piston),
+      wheels_(std::move(wheels)), axis_B_(axis_B), strut_(strut), tyre_(tyre), deck_(deck),
+      extra_load_(std::move(extra_load)) {}
+
+void GearForce::realizeTopology(State& s) const {
+    z_.allocate(s, forces_.getMySubsystemIndex(), 2 * static_cast<int>(wheels_.size()) + 2);
+}
+
+void GearForce::evaluate(const State& s, GearReport& r, std::vector<Wheel>& w) const {
+    const int nw = static_cast<int>(wheels_.size());
+    w.resize(nw);
+    r.tyres.resize(nw);
+    r.stroke = piston_.getOneQ(s, 0);
+    r.stroke_rate = piston_.getOneU(s, 0);
+    r.normal = 0;
+    r.max_deflection = -1e9;
+    r.stored_energy = strut_.airEnergy(r.stroke) + strut_.stopEnergy(r.stroke);
+    r.dissipation_rate = 0;
+    Vec3 F_lower(0);
+    for (int i = 0; i < nw; ++i) {
+        Wheel& wh = w[i];
+        const MobilizedBody& b = wheels_[i];
+        wh.p = b.getBodyOriginLocation(s);
+        wh.v = b.getBodyOriginVelocity(s);
+        wh.axle = b.getBodyRotation(s) * Vec3(0, 0, 1);  // pin axis (frame z) = axle
+        wh.omega = dot(b.getBodyAngularVelocity(s), wh.axle);
+        const double zd = deck_.height(wh.p[0]), dz = deck_.slope(wh.p[0]);
+        const double h = wh.p[2] - zd;
+        const double h_dot = wh.v[2] - dz * wh.v[0];
+        const double kappa = z_.value(s, 2 * i), alpha = z_.value(s, 2 * i + 1);
+        wh.c = tyre_.contact(h, h_dot, wh.v[0], wh.v[1], wh.omega, kappa, alpha);
+        // The normal force acts along ∇(z − z_d(x)) so that its power is N·ḣ.
+        wh.F = Vec3(wh.c.fx - wh.c.normal * dz, wh.c.fy, wh.c.normal);
+        F_lower += wh.F;
+        r.tyres[i] = wh.c;
+        r.normal += wh.c.normal;
+        r.max_deflection = std::max(r.max_deflection, wh.c.deflection > 0 ? wh.c.deflection : h - tyre_.params().outer_radius);
+        r.stored_energy += tyre_.elasticEnergy(wh.c.deflection);
+        // Slip spring energy σ·∫₀^κ |F(κ')| dκ' is small; the slip power splits
+        // into its rate and the dissipation −F·|v_x|·κ (see analytic_tyre.h).
+        const double v_slip = wh.v[0] - wh.omega * wh.c.rolling_radius;
+        const double d_radial = (wh.c.normal - wh.c.normal_elastic) * (-h_dot);
+        const double d_slip = -(wh.c.fx * v_slip + wh.c.fy * wh.v[1]);
+        const double d_roll = -(wh.c.spin_torque + wh.c.fx * wh.c.rolling_radius) * wh.omega;
+        r.dissipation_rate += (wh.c.deflection > 0 ? d_radial : 0.0) + d_slip + d_roll;
+    }
+    if (extra_load_) F_lower += extra_load_(s);
+    const Vec3 a_G = fuselage_.getBodyRotation(s) * Vec3(axis_B_);
+    r.side_load = (F_lower - dot(F_lower, a_G) * a_G).norm();
+    r.strut = strut_.forces(r.stroke, r.stroke_rate, r.side_load);
+    r.dissipated_strut = z_.value(s, 2 * nw);
+    r.dissipated_tyre = z_.value(s, 2 * nw + 1);
+}
+
+GearReport GearForce::report(const State& s) const {
+    GearReport r;
+    std::vector<Wheel> w;
+    evaluate(s, r, w);
+    return r;
+}
+
+void GearForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
+                          Vector& mobilityForces) const {
+    GearReport r;
+    std::vector<Wheel> w;  // small; the gear has one or two wheels
+    evaluate(s, r, w);
+    piston_.applyOneMobilityForce(s, 0, -r.strut.total(), mobilityForces);
+    const int nw = static_cast<int>(wheels_.size());
+    for (int i = 0; i < nw; ++i) {
+        wheels_[i].applyForceToBodyPoint(s, Vec3(0), w[i].F, bodyForces);
+        wheels_[i].applyBodyTorque(s, w[i].c.spin_torque * w[i].axle, bodyForces);
+        z_.deriv(s, 2 * i) = w[i].c.kappa_dot;
+        z_.deriv(s, 2 * i + 1) = w[i].c.alpha_dot;
+    }
+    // Strut dissipation: orifice and friction (both ≥ 0) and end-stop damping.
+    z_.deriv(s, 2 * nw) = (r.strut.damping + r.strut.friction + r.strut.stop_damping) * r.stroke_rate;
+    z_.deriv(s, 2 * nw + 1) = r.dissipation_rate;
+}
+
+}  // namespace catapult

@@ -1,0 +1,78 @@
+#pragma once
+/// Simbody adapter for one landing gear: the oleo strut (OleoStrut) acting
+/// along the piston's slider and the analytic tyres (AnalyticTyre) of its
+/// wheels against the deck. Thin: it reads the state, calls the laws, applies
+/// the results, and writes the derivatives of its z block
+///   [κ₀, α₀, κ₁, α₁, …, D_strut, D_tyre]
+/// (tyre slip states, then the energy the strut and the tyres dissipated, J).
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "subsystems/analytic_tyre.h"
+#include "subsystems/deck_surface.h"
+#include "subsystems/oleo_strut.h"
+#include "subsystems/z_block.h"
+
+namespace catapult {
+
+struct GearReport {
+    double stroke = 0, stroke_rate = 0;   ///< m, m/s (compression positive)
+    OleoStrutForces strut;                ///< N
+    double side_load = 0;                 ///< N
+    double normal = 0;                    ///< deck normal force, all wheels, N
+    double max_deflection = -1;           ///< largest tyre deflection (negative: airborne), m
+    std::vector<TyreContact> tyres;
+    double stored_energy = 0;             ///< gas + end stops + tyre radial + tyre slip, J
+    double dissipated_strut = 0, dissipated_tyre = 0;  ///< J (integrals)
+    double dissipation_rate = 0;          ///< W
+};
+
+class GearForce final : public SimTK::Force::Custom::Implementation {
+public:
+    /// extra_load: further external force (ground frame, N) on the piston and
+    /// wheels, e.g. holdback and launch bar loads on the nose gear; it enters
+    /// the bearing side load only.
+    GearForce(std::string name, const SimTK::GeneralForceSubsystem& forces,
+              const SimTK::MobilizedBody& fuselage, const SimTK::MobilizedBody::Slider& piston,
+              std::vector<SimTK::MobilizedBody> wheels, const SimTK::UnitVec3& axis_B,
+              const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck,
+              std::function<SimTK::Vec3(const SimTK::State&)> extra_load = {});
+
+    GearReport report(const SimTK::State& s) const;
+    const std::string& name() const { return name_; }
+    const OleoStrut& strut() const { return strut_; }
+    const AnalyticTyre& tyre() const { return tyre_; }
+
+    void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& bodyForces,
+                   SimTK::Vector_<SimTK::Vec3>& particleForces,
+                   SimTK::Vector& mobilityForces) const override;
+    SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override { return 0; }
+    void realizeTopology(SimTK::State& s) const override;
+
+private:
+    struct Wheel {
+        SimTK::Vec3 p, v;          // centre position and velocity, ground
+        SimTK::Vec3 axle;          // axle direction, ground
+        double omega;              // absolute spin about the axle
+        TyreContact c;
+        SimTK::Vec3 F;             // force on the wheel centre, ground
+    };
+    void evaluate(const SimTK::State& s, GearReport& r, std::vector<Wheel>& w) const;
+
+    std::string name_;
+    const SimTK::GeneralForceSubsystem& forces_;
+    SimTK::MobilizedBody fuselage_;
+    SimTK::MobilizedBody::Slider piston_;
+    std::vector<SimTK::MobilizedBody> wheels_;
+    SimTK::UnitVec3 axis_B_;
+    OleoStrut strut_;
+    AnalyticTyre tyre_;
+    DeckSurface deck_;
+    std::function<SimTK::Vec3(const SimTK::State&)> extra_load_;
+    ZBlock z_;
+};
+
+}  // namespace catapult

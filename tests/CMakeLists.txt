@@ -1,0 +1,40 @@
+include(GoogleTest)
+
+# One executable per CTest label. Unit and CLI cases are registered one by
+# one; the integration and verification suites share expensive launches
+# between their cases (SetUpTestSuite), so each runs as one CTest test.
+function(catapult_test_suite name label)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE study GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE
+    CATAPULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CATAPULT_BINARY="$<TARGET_FILE:catapult>")
+  if(label STREQUAL "unit" OR label STREQUAL "cli")
+    gtest_discover_tests(${name} PROPERTIES LABELS ${label} DISCOVERY_TIMEOUT 60)
+  else()
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES LABELS ${label} TIMEOUT 1800)
+  endif()
+endfunction()
+
+catapult_test_suite(unit_tests unit
+  test_aerodynamics.cpp
+  test_analytic_tyre.cpp
+  test_editor.cpp
+  test_linear_motor.cpp
+  test_oleo_strut.cpp
+  test_reader.cpp
+  test_release_element.cpp
+  test_units.cpp
+)
+catapult_test_suite(verification_tests verification
+  test_convergence.cpp
+)
+catapult_test_suite(integration_tests integration
+  test_equilibrium.cpp
+  test_launch.cpp
+)
+catapult_test_suite(cli_tests cli
+  test_cli.cpp
+)
+add_dependencies(cli_tests catapult)
