@@ -6,6 +6,10 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# No -DNDEBUG: Debian's Simbody headers change class layouts with NDEBUG
+# (their debug members), and a mismatch with the library crashes in
+# realizeTopology().
+set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags" FORCE)
 
 option(CATAPULT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CATAPULT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)

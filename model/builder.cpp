@@ -89,16 +89,22 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
     const double L = lb.length, mb = lb.mass;
     Inertia I_bar = Inertia(Vec3(1e-3 * mb, mb * L * L / 12, mb * L * L / 12))
                         .shiftFromMassCenter(Vec3(L / 2, 0, 0), mb);
-    pivot_P = Vec3(lb.pivot_x, 0, lb.pivot_z);
-    launch_bar = MobilizedBody::Pin(pistons[0], Transform(axleFrame(), pivot_P),
+    // The bar and the holdback fitting are mounted on the nose strut's
+    // cylinder (fixed to the fuselage), so that their pull on the nose goes
+    // through the oleo: the strut compresses under tension and extends when
+    // the bar lets go, as the seed paper's Figs. 7 and 12 show. (Mounted on
+    // the piston, their vertical pull would go straight into the tyres.)
+    const Vec3 nose_axle = axleExtended(spec.gears[0]);
+    pivot_P = nose_axle + Vec3(lb.pivot_x, 0, lb.pivot_z);
+    launch_bar = MobilizedBody::Pin(fuselage, Transform(axleFrame(), pivot_P),
                                     Body::Rigid(MassProperties(mb, Vec3(L / 2, 0, 0), I_bar)),
                                     Transform());
     engagement = Constraint::Ball(launch_bar, Vec3(L, 0, 0), shuttle, Vec3(0));
 
     // Force elements.
     const DeckSurface deck{spec.deck.bow_x, spec.deck.bow_radius};
-    auto* hb = new HoldbackForce(forces, pistons[0],
-                                 Vec3(spec.holdback.fitting_x, 0, spec.holdback.fitting_z),
+    auto* hb = new HoldbackForce(forces, fuselage,
+                                 nose_axle + Vec3(spec.holdback.fitting_x, 0, spec.holdback.fitting_z),
                                  spec.holdback.element);
     Force::Custom(forces, hb);
     holdback = hb;
@@ -118,23 +124,8 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
 
     for (std::size_t i = 0; i < spec.gears.size(); ++i) {
         const GearSpec& g = spec.gears[i];
-        std::function<Vec3(const State&)> extra;
-        if (i == 0) {
-            // Bearing side load on the nose strut: the holdback and the launch
-            // bar, whose tension is taken from the catapult force (shuttle
-            // inertia neglected) so that no constraint force enters a force law.
-            extra = [this](const State& st) {
-                Vec3 F = holdback->report(st).force_on_fitting_G;
-                if (engaged(st)) {
-                    const double phi = launchBarAngle(st);
-                    const double T = catapult->report(st).force / std::max(std::cos(phi), 0.1);
-                    F += T * Vec3(std::cos(phi), 0, -std::sin(phi));
-                }
-                return F;
-            };
-        }
         auto* gf = new GearForce(g.name, forces, fuselage, pistons[i], wheels[i], strutAxis(g.rake),
-                                 g.oleo, g.tyre, deck, extra);
+                                 g.oleo, g.tyre, deck);
         Force::Custom(forces, gf);
         gears.push_back(gf);
     }
@@ -166,9 +157,10 @@ double LaunchModel::launchBarAngle(const State& s) const {
 
 double LaunchModel::launchBarForce(const State& s) const {
     if (!engaged(s)) return 0.0;
-    // Force of the shuttle on the bar tip (body 1 is the bar), in the bar frame;
-    // tension pulls the tip away from the pivot, along the bar's +x.
-    return engagement.getBallReactionForceOnBody1(s)[0];
+    // Simbody's reaction on body 1 (the bar) at the tip, in the bar frame, is
+    // the constraint's force as applied; the shuttle pulling the tip forward
+    // along the bar's +x shows as a negative x here, so tension is −x.
+    return -engagement.getBallReactionForceOnBody1(s)[0];
 }
 
 double LaunchModel::gravityEnergy(const State& s) const {

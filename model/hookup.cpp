@@ -60,7 +60,8 @@ void relax(const LaunchModel& m, State& s, double duration) {
     integ.setConstraintTolerance(1e-9);
     integ.setMaximumStepSize(5e-3);
     integ.initialize(s);
-    integ.stepTo(0.0);
+    // stepTo() also returns at the start of a continuous interval; go on to t = 0.
+    while (integ.getTime() < 0.0) integ.stepTo(0.0);
     s = integ.getState();
     s.updU() = 0;
     m.relax->setEnabled(s, false);
@@ -74,7 +75,7 @@ Hookup solveHookup(const ModelSpec& spec) {
     const double L = lb.length;
     const Transform X_GB0 = guessPose(spec);
     const double theta0 = pitchOf(X_GB0.R());
-    const Vec3 pivot0 = X_GB0 * (axleExtendedB(spec.gears[0]) + Vec3(lb.pivot_x, 0, lb.pivot_z));
+    const Vec3 pivot0 = X_GB0 * (axleExtendedB(spec.gears[0]) + Vec3(lb.pivot_x, 0, lb.pivot_z));  // on the cylinder
 
     // Phase A: the aircraft on its gear, engine idle, no tension, no holdback.
     BuildOptions opt;

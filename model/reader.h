@@ -10,6 +10,7 @@
 ///
 /// All errors in the file, a path or a value are InputError (exit status 2)
 /// naming the file, the line, the element and what is allowed.
+/// (ModelDocument is implemented in editor.cpp, readModel in reader.cpp.)
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ namespace catapult {
 /// A model file: its raw text and the XML parse of that text. Edits change
 /// the raw text in place, so comments, attribute order, line breaks and
 /// indentation survive byte for byte.
+class ModelDocument;
+void applyOverrides(ModelDocument& document, const std::vector<std::string>& overrides);
+
 class ModelDocument {
 public:
     /// Reads and parses `path`. Throws InputError when it cannot be read or is
@@ -65,6 +69,9 @@ public:
 
 private:
     ModelDocument(std::string text, std::string name);
+    /// set(), with `context` ("path 'P'", "override 'P=V'") opening the messages.
+    void edit(const std::string& path, const std::string& value, const std::string& context);
+    friend void applyOverrides(ModelDocument& document, const std::vector<std::string>& overrides);
 
     std::string text_;
     std::string name_;

@@ -29,8 +29,8 @@ double& slot(const Member<T>& m, T& t, double& scratch) {
     return scratch;
 }
 
-/// Builds one element's table, binding attributes to the fields of T; the
-/// defaults come from T's own initialisers.
+// Builds one element's table, binding attributes to the fields of T; the
+// defaults come from T's own initialisers.
 template <class T>
 class Builder {
 public:
@@ -39,7 +39,7 @@ public:
         b_.element.meaning = std::move(meaning);
     }
 
-    /// A number with a unit stored in member m; bounds in the display unit.
+    // A number with a unit stored in member m; bounds in the display unit.
     Builder& real(std::string name, Member<T> m, std::string unit, Bound lo, Bound hi,
                   std::string meaning) {
         double scratch = 0;
@@ -49,14 +49,14 @@ public:
         return *this;
     }
 
-    /// A whole number stored in member m.
+    // A whole number stored in member m.
     Builder& integer(std::string name, int T::*m, int lo, int hi, std::string meaning) {
         add(std::move(name), Kind::Integer, "", b_.defaults.*m, ge(lo), le(hi), std::move(meaning));
         b_.fields.push_back({b_.element.attributes.size() - 1, m});
         return *this;
     }
 
-    /// A number read by hand in the reader (no struct field of its own).
+    // A number read by hand in the reader (no struct field of its own).
     Builder& unbound(std::string name, std::string unit, double default_si, Bound lo, Bound hi,
                      std::string meaning) {
         add(std::move(name), Kind::Real, std::move(unit), default_si, lo, hi, std::move(meaning));
@@ -80,14 +80,14 @@ public:
         return *this;
     }
 
-    /// The last attribute must be written.
+    // The last attribute must be written.
     Builder& required() {
         b_.element.attributes.back().required = true;
         return *this;
     }
 
-    /// The last (bound, real) attribute defaults to `display_value` instead
-    /// of the struct's initialiser.
+    // The last (bound, real) attribute defaults to `display_value` instead
+    // of the struct's initialiser.
     Builder& defaultsTo(double display_value) {
         Attribute& a = b_.element.attributes.back();
         a.default_value = display_value * units::parseUnit(a.unit).scale;
@@ -166,7 +166,8 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
     return d[a.size()][b.size()];
 }
 
-/// "; did you mean 'gear'?" when one of `allowed` is close to `word`.
+// "; did you mean 'gear'?" when one of `allowed` is close to `word`: a few
+// edits away, or starting with it (`wind` for `wind_over_deck`).
 std::string didYouMean(std::string_view word, const std::vector<std::string>& allowed, bool tags) {
     const std::string* best = nullptr;
     std::size_t best_distance = 0;
@@ -178,7 +179,16 @@ std::string didYouMean(std::string_view word, const std::vector<std::string>& al
         }
     }
     // Within a third of the word's length (and at least 2 edits) a typo is likely.
-    if (!best || best_distance > std::max<std::size_t>(2, word.size() / 3)) return {};
+    if (best && best_distance > std::max<std::size_t>(2, word.size() / 3)) {
+        best = nullptr;
+        for (const std::string& a : allowed) {
+            if (word.size() >= 2 && a.size() > word.size() && editDistance(word, a.substr(0, word.size())) == 0) {
+                best = &a;
+                break;
+            }
+        }
+    }
+    if (!best) return {};
     return "; did you mean " + (tags ? "<" + *best + ">" : "'" + *best + "'") + "?";
 }
 
@@ -274,11 +284,9 @@ double readReal(const Attribute& a, std::string_view text) {
     const bool below = a.min.open ? !(v > a.min.value) : !(v >= a.min.value);
     const bool above = a.max.open ? !(v < a.max.value) : !(v <= a.max.value);
     if (below || above) {
-        const bool two_sided = std::isfinite(a.min.value) && std::isfinite(a.max.value);
-        std::string why;
-        if (two_sided) why = "is not in " + a.allowed();
-        else if (below) why = std::string("is not ") + (a.min.open ? "> " : ">= ") + boundText(a, a.min.value);
-        else why = std::string("is not ") + (a.max.open ? "< " : "<= ") + boundText(a, a.max.value);
+        std::string why = below ? std::string("is not ") + (a.min.open ? "> " : ">= ") + boundText(a, a.min.value)
+                                : std::string("is not ") + (a.max.open ? "< " : "<= ") + boundText(a, a.max.value);
+        if (std::isfinite(a.min.value) && std::isfinite(a.max.value)) why += "; allowed " + a.allowed();
         throw units::ValueError(std::string(trim(text)) + " " + why);
     }
     return v;
@@ -314,7 +322,8 @@ std::string suggest(std::string_view word, const std::vector<std::string>& allow
     if (allowed.empty()) return {};
     std::vector<std::string> shown;
     for (const std::string& a : allowed) shown.push_back(tags ? "<" + a + ">" : a);
-    return didYouMean(word, allowed, tags) + "; allowed: " + join(shown, ", ");
+    const std::string hint = didYouMean(word, allowed, tags);
+    return hint + (hint.empty() ? "; allowed: " : " allowed: ") + join(shown, ", ");
 }
 
 // --- Element tables ---------------------------------------------------------
@@ -334,7 +343,7 @@ const Binding<AircraftSpec>& binding<AircraftSpec>() {
     using A = AircraftSpec;
     static const Binding<A> b =
         Builder<A>("aircraft", "the airframe as one rigid body: mass and inertia about the CG, gear and wheels included")
-            .real("mass", &A::mass, "kg", ge(1000), le(200000), "total mass, gear and wheels included")
+            .real("mass", &A::mass, "kg", gt(0), le(200000), "total mass, gear and wheels included")
             .real("Ixx", &A::Ixx, "kg*m^2", gt(0), kAnyHigh, "roll inertia about the CG")
             .real("Iyy", &A::Iyy, "kg*m^2", gt(0), kAnyHigh, "pitch inertia about the CG")
             .real("Izz", &A::Izz, "kg*m^2", gt(0), kAnyHigh, "yaw inertia about the CG")

@@ -53,7 +53,7 @@ struct Attribute {
 
     /// Unit of a number written without one: SI (""), angles in the display unit.
     std::string_view bareUnit() const;
-    /// What is allowed: "(0, 1] m^2", ">= 0 N", "30 to 55 deg", "steel | seed_replica".
+    /// What is allowed: "(0, 1] m^2", "[30, 55] deg", "> 0", "steel | seed_replica".
     std::string allowed() const;
     /// The default as the user would write it ("0.0003 m^2", "reduced"), or "required".
     std::string defaultText() const;

@@ -36,8 +36,8 @@ struct LaunchBarSpec {
     double length = 0.90;             ///< pivot to shuttle engagement, m
     double mass = 0.40e2;             ///< kg
     double angle = 0.6108652;         ///< to the deck in the tensioned hook-up, rad
-    double pivot_x = 0.25;            ///< pivot ahead of the nose axle, along body x, m
-    double pivot_z = 0.0;             ///< pivot above the nose axle, m
+    double pivot_x = 0.25;            ///< pivot on the nose strut cylinder, ahead of the fully extended axle, m
+    double pivot_z = 0.0;             ///< above the fully extended axle, m
     double retract_stiffness = 2.0e4; ///< uplock spring after separation, N·m/rad
     double retract_damping = 2.0e3;   ///< N·m·s/rad
 };
@@ -45,8 +45,8 @@ struct LaunchBarSpec {
 /// The holdback runs from the fitting on the nose gear piston aft and down to
 /// an anchor on the deck; its angle follows from the hook-up geometry.
 struct HoldbackSpec {
-    double fitting_x = -0.20;         ///< holdback fitting behind the nose axle, m
-    double fitting_z = 0.05;          ///< above the nose axle, m
+    double fitting_x = -0.20;         ///< holdback fitting on the nose strut cylinder, behind the fully extended axle, m
+    double fitting_z = 0.05;          ///< above the fully extended axle, m
     double length = 1.2;              ///< fitting to the deck anchor (on the deck, aft), m
     ReleaseElementParams element;
 };

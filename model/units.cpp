@@ -124,6 +124,12 @@ const NamedDimension kNamed[] = {
     {kFluxDensity, "magnetic flux density", "T"},
 };
 
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    return s;
+}
+
 Unit power(const Unit& u, int p) { return {std::pow(u.scale, p), u.dimension.pow(p)}; }
 
 std::optional<Unit> lookupSymbol(std::string_view name) {
@@ -147,7 +153,7 @@ std::string knownSymbols() {
     return list;
 }
 
-/// Recursive-descent parser of the grammar in units.h.
+// Recursive-descent parser of the grammar in units.h.
 class UnitParser {
 public:
     explicit UnitParser(std::string_view text) : s_(text) {}
@@ -225,8 +231,9 @@ private:
         }
         const std::string_view name = s_.substr(start, i_ - start);
         if (auto u = lookupSymbol(name)) return *u;
-        fail("unknown unit '" + std::string(name) + "' (known: " + knownSymbols() +
-             ", with prefixes p n u m c d k M G)");
+        const std::string known = " (known: " + knownSymbols() + ", with prefixes p n u m c d k M G)";
+        if (name == trim(s_)) throw ValueError("unknown unit '" + std::string(name) + "'" + known);
+        fail("unknown symbol '" + std::string(name) + "'" + known);
     }
 
     // Advances over one character of a symbol name: an ASCII letter, µ, μ or Ω.
@@ -261,12 +268,6 @@ private:
     std::string_view s_;
     std::size_t i_ = 0;
 };
-
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
-    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
-    return s;
-}
 
 }  // namespace
 
@@ -305,6 +306,7 @@ Written split(std::string_view text) {
 
 double toSI(std::string_view text, const Dimension& expected, std::string_view bare_unit) {
     const Written w = split(text);
+    if (w.unit.empty() && bare_unit.empty()) return w.number;  // a bare number is SI
     const std::string_view unit_text = w.unit.empty() ? bare_unit : std::string_view(w.unit);
     const Unit u = parseUnit(unit_text);
     if (u.dimension != expected) {

@@ -54,7 +54,7 @@ double pitchOf(const Rotation& R) {
 class ReleaseWitness final : public TriggeredEventHandler {
 public:
     ReleaseWitness(const LaunchModel& m, EventLog& log)
-        : TriggeredEventHandler(Stage::Position), m_(m), log_(log) {
+        : TriggeredEventHandler(Stage::Velocity), m_(m), log_(log) {
         getTriggerInfo().setTriggerOnFallingSignTransition(false);
     }
     Real getValue(const State& s) const override {
@@ -73,11 +73,15 @@ private:
     EventLog& log_;
 };
 
-// End of the power stroke: the shuttle reaches the end of the stroke.
+// End of the power stroke: the shuttle reaches the end of the stroke. The
+// motor stops, the brake takes the shuttle, and the shuttle's spreader lets
+// the launch bar go: the engagement constraint is disabled and the bar is
+// held by its uplock (its pin locked), the bar's small relative motion being
+// removed impulsively (booked in the energy audit).
 class StrokeEndWitness final : public TriggeredEventHandler {
 public:
-    StrokeEndWitness(const LaunchModel& m, EventLog& log, double end)
-        : TriggeredEventHandler(Stage::Position), m_(m), log_(log), end_(end) {
+    StrokeEndWitness(const LaunchModel& m, EventLog& log, double end, double x0)
+        : TriggeredEventHandler(Stage::Position), m_(m), log_(log), end_(end), x0_(x0) {
         getTriggerInfo().setTriggerOnFallingSignTransition(false);
     }
     Real getValue(const State& s) const override { return m_.shuttle.getOneQ(s, 0) - end_; }
@@ -86,29 +90,6 @@ public:
         m_.catapult->setStrokeEnded(s, true);
         log_.stroke_end = s.getTime();
         log_.note(s.getTime(), "stroke_end");
-    }
-
-private:
-    const LaunchModel& m_;
-    EventLog& log_;
-    double end_;
-};
-
-// Launch bar separation: once the shuttle brakes, the bar's tension falls
-// through zero and the bar leaves the shuttle (the constraint is disabled and
-// the bar is held by its uplock, a locked pin).
-class SeparationWitness final : public TriggeredEventHandler {
-public:
-    SeparationWitness(const LaunchModel& m, EventLog& log, double x0)
-        : TriggeredEventHandler(Stage::Acceleration), m_(m), log_(log), x0_(x0) {
-        getTriggerInfo().setTriggerOnRisingSignTransition(false);
-    }
-    Real getValue(const State& s) const override {
-        if (!m_.engaged(s) || !m_.catapult->strokeEnded(s)) return 1.0;
-        return m_.launchBarForce(s) / m_.spec.aircraft.mass;  // scaled: N/kg
-    }
-    void handleEvent(State& s, Real accuracy, bool&) const override {
-        if (!m_.engaged(s)) return;
         m_.system.realize(s, Stage::Velocity);
         const double ke0 = m_.system.calcKineticEnergy(s);
         log_.separation = s.getTime();
@@ -124,14 +105,14 @@ public:
 private:
     const LaunchModel& m_;
     EventLog& log_;
-    double x0_;
+    double end_, x0_;
 };
 
 // Lift-off of one gear: its tyres' largest deflection falls through zero.
 class LiftoffWitness final : public TriggeredEventHandler {
 public:
     LiftoffWitness(const LaunchModel& m, EventLog& log, std::size_t gear)
-        : TriggeredEventHandler(Stage::Position), m_(m), log_(log), gear_(gear) {
+        : TriggeredEventHandler(Stage::Velocity), m_(m), log_(log), gear_(gear) {
         getTriggerInfo().setTriggerOnRisingSignTransition(false);
     }
     Real getValue(const State& s) const override { return m_.gears[gear_]->report(s).max_deflection; }
@@ -239,8 +220,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     BuildOptions opt = hook.model->options;
     LaunchModel m(spec, opt, [&](LaunchModel& lm) {
         lm.system.addEventHandler(new ReleaseWitness(lm, log));
-        lm.system.addEventHandler(new StrokeEndWitness(lm, log, stroke_end_q));
-        lm.system.addEventHandler(new SeparationWitness(lm, log, x0));
+        lm.system.addEventHandler(new StrokeEndWitness(lm, log, stroke_end_q, x0));
         for (std::size_t g = 0; g < lm.gears.size(); ++g)
             lm.system.addEventHandler(new LiftoffWitness(lm, log, g));
     });

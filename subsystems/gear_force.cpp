@@ -47,10 +47,10 @@ void GearForce::evaluate(const State& s, GearReport& r, std::vector<Wheel>& w) c
         F_lower += wh.F;
         r.tyres[i] = wh.c;
         r.normal += wh.c.normal;
-        r.max_deflection = std::max(r.max_deflection, wh.c.deflection > 0 ? wh.c.deflection : h - tyre_.params().outer_radius);
+        r.max_deflection = std::max(r.max_deflection, tyre_.params().outer_radius - h);
         r.stored_energy += tyre_.elasticEnergy(wh.c.deflection);
-        // Slip spring energy σ·∫₀^κ |F(κ')| dκ' is small; the slip power splits
-        // into its rate and the dissipation −F·|v_x|·κ (see analytic_tyre.h).
+        // The slip power (the tread's small elastic wind-up included) is booked
+        // as dissipated by the tyre.
         const double v_slip = wh.v[0] - wh.omega * wh.c.rolling_radius;
         const double d_radial = (wh.c.normal - wh.c.normal_elastic) * (-h_dot);
         const double d_slip = -(wh.c.fx * v_slip + wh.c.fy * wh.v[1]);

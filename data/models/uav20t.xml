@@ -80,13 +80,13 @@
           rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.2 kg*m^2"/>
   </gear>
 
-  <!-- Launch bar pinned to the nose gear piston; the angle is the bar's angle to the
+  <!-- Launch bar pinned to the nose strut cylinder (its pull goes through the oleo); the angle is the bar's angle to the
        deck in the tensioned hook-up (S: seed paper, 35 deg; studies 35-50 deg). -->
-  <launch_bar angle="35 deg" length="0.90 m" mass="40 kg" pivot_x="0.25 m" pivot_z="0.55 m"/>
+  <launch_bar angle="35 deg" length="0.90 m" mass="40 kg" pivot_x="0.25 m" pivot_z="0.75 m"/>
 
   <!-- Holdback: nose gear fitting to a deck anchor; the release element is the necked
        breaking pin, steel by default (yield S: seed; rest A). -->
-  <holdback fitting_x="-0.20 m" fitting_z="0.15 m" length="1.2 m" bar_stiffness="1.0e8 N/m">
+  <holdback fitting_x="-0.20 m" fitting_z="0.45 m" length="1.2 m" bar_stiffness="1.0e8 N/m">
     <release_element material="steel" neck_diameter="20 mm" neck_length="25 mm"
                      density="7850 kg/m^3" E="205 GPa" nu="0.29" yield="450 MPa" ultimate="585 MPa"
                      hardening="450 MPa" fracture_strain="0.30" removal_time="1 ms"/>

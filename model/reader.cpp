@@ -1,0 +1,421 @@
+// Reading a model document into a validated ModelSpec (reader.h).
+#include <cctype>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string_view>
+#include <utility>
+
+#include <tinyxml2.h>
+
+#include "model/reader.h"
+#include "model/schema.h"
+#include "model/units.h"
+
+namespace catapult {
+namespace {
+
+using tinyxml2::XMLAttribute;
+using tinyxml2::XMLElement;
+using tinyxml2::XMLNode;
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.front()))) s.remove_prefix(1);
+    while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.remove_suffix(1);
+    return s;
+}
+
+std::string joinChoices(const std::vector<std::string>& words, std::string_view sep) {
+    std::string out;
+    for (const std::string& w : words) out += (out.empty() ? "" : std::string(sep)) + w;
+    return out;
+}
+
+// --- Naming elements in messages ----------------------------------------
+
+// `<gear name="nose">` for a keyed element, `<oleo>` otherwise.
+std::string tag(const XMLElement& e) {
+    const schema::Element* s = schema::find(e.Name());
+    const char* key = e.Attribute("name");
+    if (s && s->keyed && key) return "<" + std::string(e.Name()) + " name=\"" + key + "\">";
+    return "<" + std::string(e.Name()) + ">";
+}
+
+// The element and its ancestors below the root: `<gear name="nose"><oleo>`.
+std::string label(const XMLElement& e) {
+    std::string out;
+    for (const XMLElement* p = &e; p; p = p->Parent() ? p->Parent()->ToElement() : nullptr) {
+        if (!p->Parent() || !p->Parent()->ToElement()) {
+            if (p == &e) out = tag(*p);  // the root itself
+            break;
+        }
+        out = tag(*p) + out;
+    }
+    return out;
+}
+
+// The element that may contain `child` according to the schema ("" if none).
+std::string parentOf(std::string_view child) {
+    for (const schema::Element* e : schema::elements())
+        if (e->allowsChild(child)) return e->name;
+    return {};
+}
+
+// --- Reading ----------------------------------------------------------------
+
+// Typed, unit-checked readers of one element's attributes; errors carry the
+// file, the attribute's line and the element.
+class ElementReader {
+public:
+    ElementReader(const ModelDocument& doc, const XMLElement& e, const schema::Element& spec)
+        : doc_(doc), e_(e), spec_(spec) {}
+
+    std::optional<double> real(const std::string& name) const {
+        return read(name, [](const schema::Attribute& a, const char* v) { return schema::readReal(a, v); });
+    }
+    std::optional<int> integer(const std::string& name) const {
+        return read(name, [](const schema::Attribute& a, const char* v) { return schema::readInteger(a, v); });
+    }
+    std::optional<std::string> choice(const std::string& name) const {
+        return read(name, [](const schema::Attribute& a, const char* v) { return schema::readChoice(a, v); });
+    }
+
+    // Stores every attribute bound to a field of T; checks required ones.
+    template <class T>
+    void fill(T& target) const {
+        const schema::Binding<T>& b = schema::binding<T>();
+        for (const schema::Field<T>& f : b.fields) {
+            const std::string& name = b.element.attributes[f.attribute].name;
+            if (const auto* m = std::get_if<int T::*>(&f.member)) {
+                if (const auto v = integer(name)) target.**m = *v;
+            } else if (const auto v = real(name)) {
+                if (const auto* d = std::get_if<double T::*>(&f.member)) target.**d = *v;
+                else std::get<double& (*)(T&)>(f.member)(target) = *v;
+            }
+        }
+    }
+
+    // Line of attribute `name` if written, else of the element.
+    int line(const char* name = nullptr) const {
+        const XMLAttribute* a = name ? e_.FindAttribute(name) : nullptr;
+        return a ? a->GetLineNum() : e_.GetLineNum();
+    }
+
+    [[noreturn]] void fail(int line, const std::string& detail) const { throw InputError(doc_.name(), line, detail); }
+
+private:
+    template <class F>
+    auto read(const std::string& name, F parse) const -> std::optional<decltype(parse(std::declval<const schema::Attribute&>(), ""))> {
+        const schema::Attribute* a = spec_.attribute(name);
+        if (!a) throw std::logic_error("schema of <" + spec_.name + "> has no attribute '" + name + "'");
+        const XMLAttribute* x = e_.FindAttribute(name.c_str());
+        if (!x) {
+            if (a->required) {
+                fail(e_.GetLineNum(), label(e_) + " attribute '" + name + "' is required (" + a->meaning +
+                                          "; allowed " + a->allowed() + ")");
+            }
+            return std::nullopt;
+        }
+        try {
+            return parse(*a, x->Value());
+        } catch (const units::ValueError& err) {
+            fail(x->GetLineNum(), label(e_) + " attribute '" + name + "': " + err.what());
+        }
+    }
+
+    const ModelDocument& doc_;
+    const XMLElement& e_;
+    const schema::Element& spec_;
+};
+
+// Unknown elements and attributes, misplaced and duplicate elements, and
+// stray text are errors before anything is read.
+void checkStructure(const ModelDocument& doc, const XMLElement& e, const schema::Element& spec) {
+    for (const XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
+        if (spec.attribute(a->Name())) continue;
+        throw InputError(doc.name(), a->GetLineNum(),
+                         label(e) + " unknown attribute '" + a->Name() + "'" +
+                             schema::suggest(a->Name(), spec.attributeNames()));
+    }
+    std::map<std::string, const XMLElement*> seen;
+    for (const XMLNode* n = e.FirstChild(); n; n = n->NextSibling()) {
+        if (const auto* text = n->ToText()) {
+            const std::string_view t = trim(text->Value());
+            if (t.empty()) continue;
+            throw InputError(doc.name(), text->GetLineNum(),
+                             label(e) + " contains text '" + std::string(t.substr(0, 40)) +
+                                 "'; model elements carry attributes only");
+        }
+        const XMLElement* c = n->ToElement();
+        if (!c) continue;  // comments
+        const std::string name = c->Name();
+        if (!spec.allowsChild(name)) {
+            const std::string home = parentOf(name);
+            const std::string where = schema::find(name) && !home.empty() ? " (it belongs in <" + home + ">)" : "";
+            throw InputError(doc.name(), c->GetLineNum(),
+                             (schema::find(name) ? "element <" + name + "> is not allowed in "
+                                                 : "unknown element <" + name + "> in ") +
+                                 label(e) + where + schema::suggest(name, spec.children, true));
+        }
+        const schema::Element& child = *schema::find(name);
+        if (!child.repeated) {
+            if (const auto first = seen.find(name); first != seen.end()) {
+                throw InputError(doc.name(), c->GetLineNum(),
+                                 "duplicate " + label(*c) + " (first at line " +
+                                     std::to_string(first->second->GetLineNum()) + "); it may appear only once");
+            }
+            seen.emplace(name, c);
+        }
+        checkStructure(doc, *c, child);
+    }
+}
+
+const XMLElement* child(const XMLElement* parent, const char* name) {
+    return parent ? parent->FirstChildElement(name) : nullptr;
+}
+
+// The elements the cross-field checks point at.
+struct Places {
+    const XMLElement* root = nullptr;
+    const XMLElement* aircraft = nullptr;
+    std::vector<const XMLElement*> gears, oleos, tyres;  // in ModelSpec::gears order
+    const XMLElement* release = nullptr;
+    const XMLElement* catapult = nullptr;
+    const XMLElement* deck = nullptr;
+    const XMLElement* simulation = nullptr;
+};
+
+class ModelReader {
+public:
+    explicit ModelReader(const ModelDocument& doc) : doc_(doc) {}
+
+    ModelSpec read() {
+        const XMLElement* root = doc_.xml().RootElement();
+        at_.root = root;
+        checkStructure(doc_, *root, schema::root());
+        ElementReader(doc_, *root, schema::root()).real("version");
+
+        ModelSpec m;
+        m.source = doc_.name();
+        readAircraft(child(root, "aircraft"), m.aircraft);
+        readGears(root, m.gears);
+        m.launch_bar = read<LaunchBarSpec>(child(root, "launch_bar"));
+        readHoldback(child(root, "holdback"), m.holdback);
+        readCatapult(child(root, "catapult"), m.catapult);
+        at_.deck = child(root, "deck");
+        m.deck = read<DeckSpec>(at_.deck);
+        readSimulation(child(root, "simulation"), m.simulation);
+        checkConsistency(m);
+        return m;
+    }
+
+private:
+    template <class T>
+    T read(const XMLElement* e) const {
+        T t = schema::binding<T>().defaults;
+        if (e) reader<T>(*e).fill(t);
+        return t;
+    }
+
+    template <class T>
+    ElementReader reader(const XMLElement& e) const {
+        return ElementReader(doc_, e, schema::binding<T>().element);
+    }
+
+    void readAircraft(const XMLElement* e, AircraftSpec& a) {
+        at_.aircraft = e;
+        a = read<AircraftSpec>(e);
+        const XMLElement* aero = child(e, "aero");
+        a.aero = read<AeroParams>(aero);
+        a.engine = read<EngineParams>(child(e, "engine"));
+
+        AeroTable& table = a.aero.table;
+        const XMLElement* previous = nullptr;
+        for (const XMLElement* p = child(aero, "point"); p; p = p->NextSiblingElement("point")) {
+            const schema::AeroPoint row = read<schema::AeroPoint>(p);
+            if (previous && !(row.alpha > table.alpha.back())) {
+                reader<schema::AeroPoint>(*p).fail(
+                    p->GetLineNum(), label(*p) + " attribute 'alpha': " + std::string(trim(p->Attribute("alpha"))) +
+                                         " is not greater than the previous row's " +
+                                         std::string(trim(previous->Attribute("alpha"))) + " (line " +
+                                         std::to_string(previous->GetLineNum()) + "); alpha must increase strictly");
+            }
+            table.alpha.push_back(row.alpha);
+            table.CL.push_back(row.CL);
+            table.CD.push_back(row.CD);
+            table.Cm.push_back(row.Cm);
+            previous = p;
+        }
+        if (table.alpha.size() < 2) {
+            const XMLElement* where = aero ? aero : e ? e : at_.root;
+            throw InputError(doc_.name(), where->GetLineNum(),
+                             "<aircraft><aero> needs at least 2 <point alpha=... CL=... CD=... Cm=.../> rows, found " +
+                                 std::to_string(table.alpha.size()));
+        }
+    }
+
+    void readGears(const XMLElement* root, std::vector<GearSpec>& gears) {
+        const schema::Element& spec = schema::binding<GearSpec>().element;
+        const std::vector<std::string>& names = spec.attribute("name")->choices;
+        std::map<std::string, const XMLElement*> by_name;
+        for (const XMLElement* g = root->FirstChildElement("gear"); g; g = g->NextSiblingElement("gear")) {
+            const auto key = ElementReader(doc_, *g, spec).choice("name");
+            if (const auto first = by_name.find(*key); first != by_name.end()) {
+                throw InputError(doc_.name(), g->GetLineNum(),
+                                 "duplicate " + tag(*g) + " (first at line " +
+                                     std::to_string(first->second->GetLineNum()) + "); the model needs each of " +
+                                     joinChoices(names, ", ") + " exactly once");
+            }
+            by_name.emplace(*key, g);
+        }
+        for (const std::string& name : names) {
+            const auto found = by_name.find(name);
+            if (found == by_name.end()) {
+                throw InputError(doc_.name(), root->GetLineNum(),
+                                 "missing <gear name=\"" + name + "\">; the model needs each of " +
+                                     joinChoices(names, ", ") + " exactly once");
+            }
+            const XMLElement* g = found->second;
+            GearSpec gear = read<GearSpec>(g);
+            gear.name = name;
+            const XMLElement* oleo = child(g, "oleo");
+            const XMLElement* tyre = child(g, "tyre");
+            gear.oleo = read<OleoStrutParams>(oleo);
+            gear.tyre = read<AnalyticTyreParams>(tyre);
+            gears.push_back(std::move(gear));
+            at_.gears.push_back(g);
+            at_.oleos.push_back(oleo ? oleo : g);
+            at_.tyres.push_back(tyre ? tyre : g);
+        }
+    }
+
+    void readHoldback(const XMLElement* e, HoldbackSpec& h) {
+        h = read<HoldbackSpec>(e);
+        const XMLElement* r = child(e, "release_element");
+        at_.release = r ? r : e;
+        std::string material = schema::binding<ReleaseElementParams>().element.attribute("material")->default_choice;
+        std::optional<double> diameter;
+        if (r) {
+            const ElementReader er = reader<ReleaseElementParams>(*r);
+            material = er.choice("material").value_or(material);
+            diameter = er.real("neck_diameter");
+        }
+        ReleaseElementParams p = schema::releaseElementDefaults(material);
+        p.bar_stiffness = h.element.bar_stiffness;
+        if (r) reader<ReleaseElementParams>(*r).fill(p);
+        if (diameter) p.neck_area = schema::neckArea(*diameter);
+        h.element = p;
+    }
+
+    void readCatapult(const XMLElement* e, CatapultSpec& c) {
+        at_.catapult = e;
+        c = read<CatapultSpec>(e);
+        c.motor = read<LinearMotorParams>(child(e, "motor"));
+        c.profile = read<ThrustProfileParams>(child(e, "profile"));
+        c.brake = read<ShuttleBrakeParams>(child(e, "brake"));
+    }
+
+    void readSimulation(const XMLElement* e, SimulationSpec& s) {
+        at_.simulation = e;
+        s = read<SimulationSpec>(e);
+        const std::optional<std::string> fidelity = e ? reader<SimulationSpec>(*e).choice("fidelity") : std::nullopt;
+        const std::string f = fidelity.value_or(schema::binding<SimulationSpec>().element.attribute("fidelity")->default_choice);
+        s.fidelity = f == "full" ? Fidelity::Full : Fidelity::Reduced;
+    }
+
+    // --- Cross-field rules ------------------------------------------------
+
+    // "0.3 m" for a value of `element`'s attribute in its display unit.
+    static std::string show(std::string_view element, const std::string& attribute, double si) {
+        return units::format(si, schema::find(element)->attribute(attribute)->unit);
+    }
+
+    [[noreturn]] void fail(const XMLElement* e, const char* attribute, const std::string& detail) const {
+        const XMLElement* where = e ? e : at_.root;
+        const XMLAttribute* a = attribute ? where->FindAttribute(attribute) : nullptr;
+        throw InputError(doc_.name(), a ? a->GetLineNum() : where->GetLineNum(), label(*where) + " " + detail);
+    }
+
+    void checkConsistency(const ModelSpec& m) const {
+        for (std::size_t i = 0; i < m.gears.size(); ++i) {
+            const GearSpec& g = m.gears[i];
+            const OleoStrutParams& o = g.oleo;
+            const AnalyticTyreParams& t = g.tyre;
+            if (!(t.rim_radius < t.outer_radius)) {
+                fail(at_.tyres[i], "rim_radius",
+                     "rim_radius " + show("tyre", "rim_radius", t.rim_radius) + " is not < outer_radius " +
+                         show("tyre", "outer_radius", t.outer_radius) + "; the rim must fit inside the tyre");
+            }
+            if (g.wheels == 2 && g.wheel_spacing < t.section_width) {
+                fail(at_.gears[i], "wheel_spacing",
+                     "wheel_spacing " + show("gear", "wheel_spacing", g.wheel_spacing) +
+                         " is less than the tyre section_width " + show("tyre", "section_width", t.section_width) +
+                         "; twin wheels would overlap");
+            }
+            if (o.V0_high > 0 && !(o.p0_high > o.p0)) {
+                fail(at_.oleos[i], "p0_high",
+                     "p0_high " + show("oleo", "p0_high", o.p0_high) + " is not > p0 " + show("oleo", "p0", o.p0) +
+                         " although V0_high " + show("oleo", "V0_high", o.V0_high) +
+                         " > 0; a second stage needs the higher precharge (V0_high = 0 for a single stage)");
+            }
+            if (!(o.p0 > o.p_atm)) {
+                fail(at_.oleos[i], "p0",
+                     "p0 " + show("oleo", "p0", o.p0) + " is not > p_atm " + show("oleo", "p_atm", o.p_atm) +
+                         "; p0 is the absolute gas pressure, which must exceed atmospheric to extend the strut");
+            }
+            if (o.orifice_area > o.hydraulic_area) {
+                fail(at_.oleos[i], "orifice_area",
+                     "orifice_area " + show("oleo", "orifice_area", o.orifice_area) + " is larger than hydraulic_area " +
+                         show("oleo", "hydraulic_area", o.hydraulic_area) + "; the orifice is a hole in that area");
+            }
+        }
+        const ReleaseElementParams& r = m.holdback.element;
+        if (r.ultimate < r.yield) {
+            fail(at_.release, "ultimate",
+                 "ultimate " + show("release_element", "ultimate", r.ultimate) + " is less than yield " +
+                     show("release_element", "yield", r.yield) + "; ultimate must be >= yield");
+        }
+        const CatapultSpec& c = m.catapult;
+        if (c.track_length < c.power_stroke) {
+            fail(at_.catapult, "track_length",
+                 "track_length " + show("catapult", "track_length", c.track_length) + " is less than power_stroke " +
+                     show("catapult", "power_stroke", c.power_stroke) + "; the track must hold the power stroke");
+        }
+        if (!(m.deck.bow_x > c.power_stroke)) {
+            fail(at_.deck, "bow_x",
+                 "bow_x " + show("deck", "bow_x", m.deck.bow_x) + " is not > the catapult power_stroke " +
+                     show("catapult", "power_stroke", c.power_stroke) + "; the power stroke must end on the deck");
+        }
+        const SimulationSpec& s = m.simulation;
+        if (s.output_interval > s.t_end) {
+            fail(at_.simulation, "output_interval",
+                 "output_interval " + show("simulation", "output_interval", s.output_interval) +
+                     " is longer than t_end " + show("simulation", "t_end", s.t_end));
+        }
+        double parts = m.launch_bar.mass;
+        for (const GearSpec& g : m.gears) parts += g.unsprung_mass + g.wheels * g.tyre.mass;
+        if (!(m.aircraft.mass > parts)) {
+            fail(at_.aircraft, "mass",
+                 "mass " + show("aircraft", "mass", m.aircraft.mass) +
+                     " is not larger than the gear unsprung masses, wheels and launch bar together (" +
+                     show("aircraft", "mass", parts) + "), which it includes");
+        }
+    }
+
+    const ModelDocument& doc_;
+    Places at_;
+};
+
+}  // namespace
+
+// --- Reading the model ------------------------------------------------------
+
+ModelSpec readModel(const ModelDocument& document) { return ModelReader(document).read(); }
+
+ModelSpec loadModel(const std::string& path, const std::vector<std::string>& overrides) {
+    ModelDocument document = ModelDocument::load(path);
+    applyOverrides(document, overrides);
+    return readModel(document);
+}
+
+}  // namespace catapult

@@ -1,0 +1,148 @@
+// CLI: the commands, their exit statuses and their error messages.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
+
+struct Result {
+    int status;
+    std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+    const std::string cmd = std::string(CATAPULT_BINARY) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (p && fgets(buf.data(), buf.size(), p)) out += buf.data();
+    const int rc = p ? pclose(p) : -1;
+    return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+std::string readFile(const std::string& path) {
+    std::ifstream f(path);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("catapult_cli_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d / name;
+}
+
+// The default model with one line replaced; returns the file and the line number.
+std::pair<std::string, int> badModel(const std::string& name, const std::string& find, const std::string& replace) {
+    std::string text = readFile(kModel);
+    const auto pos = text.find(find);
+    EXPECT_NE(pos, std::string::npos) << find;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + pos, '\n'));
+    text.replace(pos, find.size(), replace);
+    const std::string path = scratch(name + ".xml").string();
+    std::ofstream(path) << text;
+    return {path, line};
+}
+
+void expectInputError(const std::string& name, const std::string& find, const std::string& replace,
+                      const std::string& mention) {
+    const auto [path, line] = badModel(name, find, replace);
+    const Result r = run("check " + path);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(path + ":" + std::to_string(line)), std::string::npos)
+        << "expected " << path << ":" << line << " in: " << r.output;
+    EXPECT_NE(r.output.find(mention), std::string::npos) << r.output;
+}
+
+TEST(Cli, CheckDescribesTheDefaultModel) {
+    const Result r = run("check " + kModel);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("nose"), std::string::npos);
+}
+
+TEST(Cli, MalformedXmlIsRejectedWithFileAndLine) {
+    expectInputError("malformed", "<launch_bar angle=\"35 deg\"", "<launch_bar angle=\"35 deg", "error");
+}
+
+TEST(Cli, UnknownElementIsRejected) {
+    expectInputError("unknown_element", "<deck wind_over_deck", "<dekc wind_over_deck", "dekc");
+}
+
+TEST(Cli, MisspelledAttributeIsRejectedWithAHint) {
+    expectInputError("misspelled", "orifice_area=\"3.0e-4 m^2\"", "orifice_aera=\"3.0e-4 m^2\"", "orifice_area");
+}
+
+TEST(Cli, WrongUnitIsRejected) {
+    expectInputError("wrong_unit", "<launch_bar angle=\"35 deg\"", "<launch_bar angle=\"35 kg\"", "angle");
+}
+
+TEST(Cli, OutOfRangeIsRejected) {
+    expectInputError("out_of_range", "orifice_area=\"3.0e-4 m^2\"", "orifice_area=\"-3.0e-4 m^2\"", "orifice_area");
+}
+
+TEST(Cli, MissingGearIsRejected) {
+    const auto [path, line] = badModel("missing_gear", "<gear name=\"main_right\"", "<gear name=\"main_left\"");
+    const Result r = run("check " + path);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(path + ":"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("main_right"), std::string::npos) << r.output;
+}
+
+TEST(Cli, GetPrintsValueWithUnit) {
+    const Result r = run("get " + kModel + " gear[nose]/oleo@orifice_area");
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("3.0e-4 m^2"), std::string::npos) << r.output;
+}
+
+TEST(Cli, SetKeepsCommentsAndLayout) {
+    const std::string out = scratch("edited.xml").string();
+    const Result r = run("set " + kModel + " launch_bar@angle=45deg -o " + out);
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::string original = readFile(kModel), edited = readFile(out);
+    const auto pos = original.find("angle=\"35 deg\"");
+    original.replace(pos, std::string("angle=\"35 deg\"").size(), "angle=\"45deg\"");
+    EXPECT_EQ(edited, original);
+    EXPECT_NE(run("get " + out + " launch_bar@angle").output.find("45"), std::string::npos);
+}
+
+TEST(Cli, BadOverrideWritesNothing) {
+    const fs::path dir = scratch("no_run");
+    const Result r = run("run " + kModel + " --quiet --out " + dir.string() + " --set launch_bar@angle=45kg");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Cli, UnassemblableLaunchBarAngleIsAnInputError) {
+    const fs::path dir = scratch("no_assembly");
+    const Result r = run("run " + kModel + " --quiet --out " + dir.string() +
+                         " --set launch_bar@pivot_z=0.1m --set launch_bar@angle=55deg");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("cannot be assembled"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Cli, ShortRunWritesTheRunFolder) {
+    const fs::path dir = scratch("short_run");
+    const Result r = run("run " + kModel + " --quiet --out " + dir.string() + " --set simulation@t_end=0.3s");
+    ASSERT_EQ(r.status, 0) << r.output;
+    for (const char* f : {"timeseries.csv", "summary.json", "model.xml"})
+        EXPECT_TRUE(fs::exists(dir / f)) << f;
+    const std::string csv = readFile((dir / "timeseries.csv").string());
+    EXPECT_EQ(csv.rfind("t_s,x_m,h_m,vx_mps,vz_mps,ax_mps2,pitch_deg", 0), 0u);
+    const std::string model = readFile((dir / "model.xml").string());
+    EXPECT_NE(model.find("t_end=\"0.3s\""), std::string::npos) << "model.xml holds the overrides";
+}
+
+}  // namespace

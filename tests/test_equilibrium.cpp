@@ -1,0 +1,74 @@
+// Integration: the tensioned hook-up at t = 0 is a static equilibrium with
+// every constraint satisfied, for launch bar angles across 30–55°.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "model/builder.h"
+#include "model/reader.h"
+
+namespace catapult {
+namespace {
+
+using namespace SimTK;
+
+const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
+
+struct Balance {
+    double gear_loads = 0, weight = 0, bar_down = 0, holdback_down = 0, angle = 0;
+    double max_udot = 0, position_error = 0, holdback_force = 0;
+};
+
+Balance hookupBalance(const std::vector<std::string>& overrides) {
+    const ModelSpec spec = loadModel(kModel, overrides);
+    Hookup h = solveHookup(spec);
+    const LaunchModel& m = *h.model;
+    m.system.realize(h.state, Stage::Acceleration);
+    Balance b;
+    for (const GearForce* g : m.gears) b.gear_loads += g->report(h.state).normal;
+    b.weight = spec.aircraft.mass * spec.deck.gravity;
+    b.angle = m.launchBarAngle(h.state);
+    b.bar_down = m.launchBarForce(h.state) * std::sin(b.angle);
+    const HoldbackReport hb = m.holdback->report(h.state);
+    b.holdback_down = -hb.force_on_fitting_G[2];
+    b.holdback_force = hb.element.force;
+    b.max_udot = h.state.getUDot().normInf();
+    b.position_error = h.state.getQErr().normInf();
+    return b;
+}
+
+TEST(Hookup, GearLoadsCarryWeightPlusLaunchBarAndHoldbackPull) {
+    const Balance b = hookupBalance({});
+    const double expected = b.weight + b.bar_down + b.holdback_down;
+    // 0.1 %: the acceptance bound for the static solve.
+    EXPECT_NEAR(b.gear_loads, expected, 1e-3 * expected);
+    EXPECT_GT(b.bar_down, 0.0) << "take-tension pulls the nose down through the bar";
+    EXPECT_GT(b.holdback_down, 0.0) << "the holdback falls aft to the deck";
+    // At rest: residual accelerations of a relaxed solve, far below the launch's 30 m/s².
+    EXPECT_LT(b.max_udot, 1e-2);
+    EXPECT_LT(b.position_error, 1e-8);
+}
+
+TEST(Hookup, HoldingLoadStaysBelowTheReleaseElementYield) {
+    const ModelSpec spec = loadModel(kModel);
+    const Balance b = hookupBalance({});
+    const auto& e = spec.holdback.element;
+    // Thrust (71.2 kN) and take-tension (40 kN) pull about 110 kN (parameters.md).
+    EXPECT_NEAR(b.holdback_force, 115e3, 10e3);
+    EXPECT_LT(b.holdback_force, e.yield * e.neck_area);
+}
+
+class HookupAngle : public ::testing::TestWithParam<double> {};
+
+TEST_P(HookupAngle, AssemblesAtTheSpecifiedLaunchBarAngle) {
+    const double deg = GetParam();
+    const Balance b = hookupBalance({"launch_bar@angle=" + std::to_string(deg) + " deg"});
+    EXPECT_NEAR(b.angle * 180 / Pi, deg, 1e-3);  // the hook-up iterates to 1e-5 rad
+    const double expected = b.weight + b.bar_down + b.holdback_down;
+    EXPECT_NEAR(b.gear_loads, expected, 1e-3 * expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(AcrossTheRange, HookupAngle, ::testing::Values(30.0, 42.5, 55.0));
+
+}  // namespace
+}  // namespace catapult

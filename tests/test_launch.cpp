@@ -1,0 +1,120 @@
+// Integration: the default launch at reduced fidelity, from holdback
+// tensioning to fly-away, asserting physics: phases, loads and balances.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "model/reader.h"
+#include "study/launch.h"
+
+namespace catapult {
+namespace {
+
+const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
+
+class DefaultLaunch : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        spec_ = new ModelSpec(loadModel(kModel, {"simulation@fidelity=reduced"}));
+        result_ = new LaunchResult(runLaunch(*spec_));
+    }
+    static void TearDownTestSuite() {
+        delete result_;
+        delete spec_;
+    }
+    static double key(const std::string& k) {
+        const auto it = result_->summary.find(k);
+        if (it == result_->summary.end() || !it->second) {
+            ADD_FAILURE() << "summary key " << k << " missing or null";
+            return std::nan("");
+        }
+        return *it->second;
+    }
+    static double at(const std::string& column, double t) {
+        const auto ts = result_->series.column("t_s");
+        const auto c = result_->series.column(column);
+        for (std::size_t i = 0; i < ts.size(); ++i)
+            if (ts[i] >= t - 1e-12) return c[i];
+        return c.back();
+    }
+    static ModelSpec* spec_;
+    static LaunchResult* result_;
+};
+ModelSpec* DefaultLaunch::spec_ = nullptr;
+LaunchResult* DefaultLaunch::result_ = nullptr;
+
+TEST_F(DefaultLaunch, ReleaseLoadIsTheElementsOwnFractureLoad) {
+    const auto& e = spec_->holdback.element;
+    // σ(ε_m)·A of the neck on its monotonic hardening curve.
+    const double sigma = std::min(e.E * (e.yield + e.hardening * e.fracture_strain) / (e.E + e.hardening),
+                                  e.ultimate);
+    const double fracture = sigma * e.neck_area;
+    EXPECT_NEAR(key("release_load_N"), fracture, 0.05 * fracture);  // 5 %: issue bound
+    EXPECT_GT(key("release_time_s"), 0.0);
+}
+
+TEST_F(DefaultLaunch, EndSpeedNearTheLaunchSetting) {
+    EXPECT_NEAR(key("end_speed_mps"), 75.0, 0.05 * 75.0);  // 5 %: issue bound
+}
+
+TEST_F(DefaultLaunch, StrokeEndsInsideThePowerStroke) {
+    const double t_end = key("stroke_end_time_s");
+    // The stroke-end witness stops the integrator where the shuttle is at 91 m.
+    EXPECT_NEAR(at("shuttle_x_m", t_end), spec_->catapult.power_stroke, 0.05);
+    EXPECT_LT(at("x_m", t_end), spec_->catapult.power_stroke + 0.5);
+    EXPECT_LT(key("stroke_length_m"), spec_->catapult.track_length);
+}
+
+TEST_F(DefaultLaunch, NoseStrutNeverBottoms) {
+    EXPECT_LT(key("max_nlg_stroke_m"), spec_->gear("nose").oleo.stroke);
+    EXPECT_LT(key("max_mlg_stroke_m"), spec_->gear("main_left").oleo.stroke);
+}
+
+TEST_F(DefaultLaunch, CentreOfGravityClimbsAtTheEnd) {
+    EXPECT_GT(result_->series.rows.back()[result_->series.index("vz_mps")], 0.0);
+}
+
+TEST_F(DefaultLaunch, EnergyBooksBalance) {
+    EXPECT_LT(key("energy_residual"), 0.01);  // 1 %: issue bound
+}
+
+TEST_F(DefaultLaunch, EventsInPhysicalOrder) {
+    const double rel = key("release_time_s"), se = key("stroke_end_time_s");
+    const double sep = key("separation_time_s"), lo = key("liftoff_time_s");
+    EXPECT_LT(rel, se);
+    EXPECT_LE(se, sep);
+    EXPECT_LT(sep, lo);
+    EXPECT_LT(lo, spec_->simulation.t_end);
+}
+
+TEST_F(DefaultLaunch, HoldbackCarriesNothingAfterRelease) {
+    const double t = key("release_time_s") + 2 * spec_->holdback.element.removal_time;
+    EXPECT_EQ(at("holdback_force_N", t), 0.0);
+    EXPECT_EQ(at("holdback_force_N", spec_->simulation.t_end), 0.0);
+}
+
+TEST_F(DefaultLaunch, LaunchBarCarriesTheCatapultAtMeanAccelerationOfAboutThreeG) {
+    const double t = key("stroke_end_time_s");
+    const double a_mean = 75.0 * 75.0 / (2 * spec_->catapult.power_stroke) / 9.80665;
+    EXPECT_GT(a_mean, 2.5);
+    // Mid-stroke acceleration within the 2.5–3.5 g of parameters.md.
+    const double a_mid = at("ax_mps2", 0.5 * t) / 9.80665;
+    EXPECT_GT(a_mid, 2.5);
+    EXPECT_LT(a_mid, 3.5);
+    EXPECT_GT(at("launch_bar_force_N", 0.5 * t), 0.0);
+}
+
+TEST_F(DefaultLaunch, OutputsCarryEveryContractColumnAndKey) {
+    for (const char* c : {"t_s", "x_m", "h_m", "vx_mps", "vz_mps", "ax_mps2", "pitch_deg", "pitch_rate_dps",
+                          "nlg_force_N", "mlg_force_N", "nlg_stroke_m", "mlg_stroke_m", "holdback_force_N",
+                          "launch_bar_force_N", "catapult_force_N", "airspeed_mps", "alpha_deg"})
+        EXPECT_NO_THROW(result_->series.index(c)) << c;
+    for (const char* k : {"release_time_s", "stroke_end_time_s", "liftoff_time_s", "end_speed_mps",
+                          "stroke_length_m", "max_nlg_force_N", "max_mlg_force_N", "max_nlg_stroke_m",
+                          "min_pitch_deg_first_1s", "max_pitch_rate_dps_after_stroke_end", "pitch_deg_end",
+                          "energy_residual", "wall_time_s"})
+        EXPECT_TRUE(result_->summary.count(k)) << k;
+}
+
+}  // namespace
+}  // namespace catapult

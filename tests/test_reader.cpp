@@ -1,0 +1,442 @@
+// Reading the model file: the default model against the reference sheet
+// (../shared/reference/parameters.md) in SI, and bad models, each of which
+// must fail with the file, the right line, the element and the attribute.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "model/errors.h"
+#include "model/reader.h"
+
+namespace catapult {
+namespace {
+
+const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDeg = kPi / 180.0;
+
+std::string defaultText() {
+    std::ifstream in(kModel);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+/// `text` with the first `from` replaced by `to` (which must be there).
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+    const std::size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the model";
+    if (at != std::string::npos) text.replace(at, from.size(), to);
+    return text;
+}
+
+/// 1-based line of the `nth` (0-based) occurrence of `needle`.
+int lineOf(const std::string& text, const std::string& needle, int nth = 0) {
+    std::size_t at = text.find(needle);
+    for (int i = 0; i < nth && at != std::string::npos; ++i) at = text.find(needle, at + 1);
+    EXPECT_NE(at, std::string::npos) << "'" << needle << "' is not in the text";
+    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(at, text.size())), '\n'));
+}
+
+/// Parses and reads `text` as "bad.xml"; the InputError must point at `line`
+/// and its message must hold every fragment.
+void expectInputError(const std::string& text, int line, const std::vector<std::string>& fragments) {
+    try {
+        readModel(ModelDocument::parse(text, "bad.xml"));
+        ADD_FAILURE() << "no InputError; expected one at line " << line;
+    } catch (const InputError& e) {
+        const std::string m = e.what();
+        EXPECT_EQ(e.file, "bad.xml") << m;
+        EXPECT_EQ(e.line, line) << m;
+        EXPECT_EQ(m.rfind("bad.xml:" + std::to_string(line) + ": error: ", 0), 0u) << m;
+        for (const std::string& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
+    }
+}
+
+// Values are decimal numbers times unit factors such as 1e-3: EXPECT_DOUBLE_EQ's
+// 4 ulps cover the rounding of that one product.
+TEST(ReadModel, DefaultModelMatchesTheReferenceSheet) {
+    const ModelSpec m = loadModel(kModel);
+    EXPECT_EQ(m.source, kModel);
+
+    // Aircraft
+    EXPECT_DOUBLE_EQ(m.aircraft.mass, 20000.0);
+    EXPECT_DOUBLE_EQ(m.aircraft.Ixx, 1.40e5);
+    EXPECT_DOUBLE_EQ(m.aircraft.Iyy, 1.70e5);
+    EXPECT_DOUBLE_EQ(m.aircraft.Izz, 2.95e5);
+    EXPECT_EQ(m.aircraft.Ixz, 0.0);
+    EXPECT_DOUBLE_EQ(m.aircraft.aero.span, 18.9);
+    EXPECT_DOUBLE_EQ(m.aircraft.aero.area, 90.0);
+    EXPECT_DOUBLE_EQ(m.aircraft.aero.chord, 5.3);
+    EXPECT_DOUBLE_EQ(m.aircraft.aero.air_density, 1.225);
+    EXPECT_DOUBLE_EQ(m.aircraft.aero.CLde, 0.50);
+    EXPECT_DOUBLE_EQ(m.aircraft.aero.Cmde, -0.40);
+    EXPECT_DOUBLE_EQ(m.aircraft.aero.Cmq, -2.0);
+    EXPECT_DOUBLE_EQ(m.aircraft.engine.static_thrust, 71.2e3);
+    EXPECT_DOUBLE_EQ(m.aircraft.engine.lapse, 1.0e-3);  // −10 % per 100 m/s
+
+    // Aero table: CL0 0.05 at alpha 0, strictly increasing alpha, 21 rows.
+    const AeroTable& t = m.aircraft.aero.table;
+    ASSERT_EQ(t.alpha.size(), 21u);
+    ASSERT_EQ(t.CL.size(), 21u);
+    ASSERT_EQ(t.CD.size(), 21u);
+    ASSERT_EQ(t.Cm.size(), 21u);
+    EXPECT_DOUBLE_EQ(t.alpha.front(), -10 * kDeg);
+    EXPECT_DOUBLE_EQ(t.alpha.back(), 30 * kDeg);
+    EXPECT_DOUBLE_EQ(t.CL[5], 0.05);
+    EXPECT_EQ(t.alpha[5], 0.0);
+    EXPECT_DOUBLE_EQ(t.CD[5], 0.0353);
+    for (std::size_t i = 1; i < t.alpha.size(); ++i) EXPECT_GT(t.alpha[i], t.alpha[i - 1]);
+
+    // Gears in the order nose, main_left, main_right.
+    ASSERT_EQ(m.gears.size(), 3u);
+    EXPECT_EQ(m.gears[0].name, "nose");
+    EXPECT_EQ(m.gears[1].name, "main_left");
+    EXPECT_EQ(m.gears[2].name, "main_right");
+    const GearSpec& n = m.gear("nose");
+    const GearSpec& l = m.gear("main_left");
+    const GearSpec& r = m.gear("main_right");
+    EXPECT_DOUBLE_EQ(n.x, 4.675);    // CG to nose gear
+    EXPECT_DOUBLE_EQ(l.x, -0.825);   // CG to main gear
+    EXPECT_DOUBLE_EQ(n.x - l.x, 5.50);  // wheelbase
+    EXPECT_DOUBLE_EQ(l.y - r.y, 3.20);  // track
+    EXPECT_DOUBLE_EQ(n.z, -0.20);
+    EXPECT_DOUBLE_EQ(n.unsprung_mass, 60.0);
+    EXPECT_DOUBLE_EQ(l.unsprung_mass, 120.0);
+    EXPECT_EQ(n.wheels, 2);
+    EXPECT_EQ(l.wheels, 1);
+
+    // Nose strut: two-stage.
+    EXPECT_DOUBLE_EQ(n.oleo.piston_area, 0.0113);
+    EXPECT_DOUBLE_EQ(n.oleo.stroke, 0.45);
+    EXPECT_DOUBLE_EQ(n.oleo.p0, 0.90e6);
+    EXPECT_DOUBLE_EQ(n.oleo.V0, 3.0e-3);
+    EXPECT_DOUBLE_EQ(n.oleo.p0_high, 12.0e6);
+    EXPECT_GT(n.oleo.V0_high, 0.0);
+    EXPECT_DOUBLE_EQ(n.oleo.gamma, 1.1);
+    EXPECT_DOUBLE_EQ(n.oleo.oil_density, 850.0);
+    EXPECT_DOUBLE_EQ(n.oleo.orifice_area, 3.0e-4);
+    EXPECT_DOUBLE_EQ(n.oleo.Cd_compression, 0.8);
+    EXPECT_DOUBLE_EQ(n.oleo.return_area_extension, 1.2e-4);
+    EXPECT_DOUBLE_EQ(n.oleo.Cd_return_extension, 0.7);
+    EXPECT_DOUBLE_EQ(n.oleo.friction_coefficient, 0.10);
+    EXPECT_DOUBLE_EQ(n.oleo.p_atm, 101325.0);  // not in the file: the struct default
+
+    // Main struts: single stage.
+    for (const GearSpec* g : {&l, &r}) {
+        EXPECT_DOUBLE_EQ(g->oleo.piston_area, 0.0143);
+        EXPECT_DOUBLE_EQ(g->oleo.stroke, 0.40);
+        EXPECT_DOUBLE_EQ(g->oleo.p0, 1.46e6);
+        EXPECT_DOUBLE_EQ(g->oleo.V0, 6.25e-3);
+        EXPECT_EQ(g->oleo.V0_high, 0.0);
+        EXPECT_DOUBLE_EQ(g->oleo.orifice_area, 4.0e-4);
+        EXPECT_DOUBLE_EQ(g->oleo.Cd_compression, 0.8);
+        EXPECT_DOUBLE_EQ(g->oleo.return_area_extension, 2.0e-4);
+        EXPECT_DOUBLE_EQ(g->oleo.Cd_return_extension, 0.7);
+        EXPECT_DOUBLE_EQ(g->tyre.outer_radius, 0.381);
+        EXPECT_DOUBLE_EQ(g->tyre.section_width, 0.292);
+        EXPECT_DOUBLE_EQ(g->tyre.pressure, 2.1e6);
+        EXPECT_DOUBLE_EQ(g->tyre.stiffness, 1.6e6);
+        EXPECT_DOUBLE_EQ(g->tyre.damping, 4e3);
+    }
+
+    // Tyres
+    EXPECT_DOUBLE_EQ(n.tyre.outer_radius, 0.279);
+    EXPECT_DOUBLE_EQ(n.tyre.section_width, 0.168);
+    EXPECT_DOUBLE_EQ(n.tyre.pressure, 2.4e6);
+    EXPECT_DOUBLE_EQ(n.tyre.stiffness, 2.5e6);
+    EXPECT_DOUBLE_EQ(n.tyre.damping, 3e3);
+    EXPECT_DOUBLE_EQ(n.tyre.rolling_resistance, 0.02);
+    EXPECT_DOUBLE_EQ(n.tyre.friction, 0.8);
+
+    // Launch bar, holdback, release element (steel).
+    EXPECT_DOUBLE_EQ(m.launch_bar.angle, 35 * kDeg);
+    EXPECT_DOUBLE_EQ(m.launch_bar.length, 0.90);
+    EXPECT_DOUBLE_EQ(m.launch_bar.mass, 40.0);
+    const ReleaseElementParams& e = m.holdback.element;
+    EXPECT_DOUBLE_EQ(e.neck_area, kPi * 0.020 * 0.020 / 4);
+    EXPECT_DOUBLE_EQ(e.neck_length, 0.025);
+    EXPECT_DOUBLE_EQ(e.density, 7850.0);
+    EXPECT_DOUBLE_EQ(e.E, 205e9);
+    EXPECT_DOUBLE_EQ(e.nu, 0.29);
+    EXPECT_DOUBLE_EQ(e.yield, 450e6);
+    EXPECT_DOUBLE_EQ(e.ultimate, 585e6);
+    EXPECT_DOUBLE_EQ(e.fracture_strain, 0.30);
+    EXPECT_DOUBLE_EQ(e.bar_stiffness, 1.0e8);
+    EXPECT_DOUBLE_EQ(e.removal_time, 1e-3);
+
+    // Catapult
+    const CatapultSpec& c = m.catapult;
+    EXPECT_DOUBLE_EQ(c.power_stroke, 91.0);
+    EXPECT_DOUBLE_EQ(c.track_length, 103.0);
+    EXPECT_DOUBLE_EQ(c.end_speed, 75.0);
+    EXPECT_DOUBLE_EQ(c.shuttle_mass, 3000.0);
+    EXPECT_DOUBLE_EQ(c.profile.take_tension, 40e3);
+    EXPECT_DOUBLE_EQ(c.profile.rise_time, 0.2);
+    EXPECT_LE(c.profile.hold_force, 0.0);  // absent: derived from end_speed
+    EXPECT_EQ(c.motor.blocks, 8);
+    EXPECT_EQ(c.motor.phases, 3);
+    EXPECT_DOUBLE_EQ(c.motor.pole_pitch, 0.08);
+    EXPECT_DOUBLE_EQ(c.motor.flux_linkage, 0.20);
+    EXPECT_DOUBLE_EQ(c.motor.resistance, 5e-3);
+    EXPECT_DOUBLE_EQ(c.motor.inductance, 20e-6);
+    EXPECT_DOUBLE_EQ(c.motor.voltage_limit, 1520.0);
+    EXPECT_DOUBLE_EQ(c.motor.power_limit, 60e6);
+    EXPECT_DOUBLE_EQ(c.brake.force, 1.0e6);
+
+    // Deck and run settings
+    EXPECT_EQ(m.deck.wind_over_deck, 0.0);
+    EXPECT_DOUBLE_EQ(m.deck.gravity, 9.80665);
+    EXPECT_DOUBLE_EQ(m.deck.bow_x, 110.0);
+    EXPECT_DOUBLE_EQ(m.simulation.t_end, 5.0);
+    EXPECT_DOUBLE_EQ(m.simulation.output_interval, 1e-3);
+    EXPECT_DOUBLE_EQ(m.simulation.accuracy, 1e-5);
+    EXPECT_DOUBLE_EQ(m.simulation.max_step, 2e-3);
+    EXPECT_EQ(m.simulation.fidelity, Fidelity::Reduced);
+}
+
+TEST(ReadModel, GearLookupByName) {
+    const ModelSpec m = loadModel(kModel);
+    EXPECT_EQ(m.gear("main_right").name, "main_right");
+    EXPECT_THROW(m.gear("tail"), std::out_of_range);
+}
+
+TEST(ReadModel, OverridesAppliedBeforeReading) {
+    const ModelSpec m = loadModel(kModel, {"launch_bar@angle=45deg", "gear[nose]/oleo@orifice_area=2.1e-4 m^2",
+                                           "deck@wind_over_deck=15 kn"});
+    EXPECT_DOUBLE_EQ(m.launch_bar.angle, 45 * kDeg);
+    EXPECT_DOUBLE_EQ(m.gear("nose").oleo.orifice_area, 2.1e-4);
+    EXPECT_DOUBLE_EQ(m.gear("main_left").oleo.orifice_area, 4.0e-4);  // untouched
+    EXPECT_DOUBLE_EQ(m.deck.wind_over_deck, 15 * 1852.0 / 3600.0);
+}
+
+TEST(ReadModel, BareAngleOverrideIsInDegrees) {
+    const ModelSpec m = loadModel(kModel, {"launch_bar@angle=50"});
+    EXPECT_DOUBLE_EQ(m.launch_bar.angle, 50 * kDeg);
+}
+
+TEST(ReadModel, FidelityAndHoldForceOverrides) {
+    const ModelSpec m = loadModel(kModel, {"simulation@fidelity=full", "catapult/profile@hold_force=640 kN"});
+    EXPECT_EQ(m.simulation.fidelity, Fidelity::Full);
+    EXPECT_DOUBLE_EQ(m.catapult.profile.hold_force, 640e3);
+}
+
+TEST(ReadModel, BadOverridesNameTheOverride) {
+    const auto expectOverrideError = [](const std::string& o, const std::string& fragment) {
+        try {
+            loadModel(kModel, {o});
+            ADD_FAILURE() << "override '" << o << "' accepted";
+        } catch (const InputError& e) {
+            const std::string m = e.what();
+            EXPECT_NE(m.find("override '" + o + "'"), std::string::npos) << m;
+            EXPECT_NE(m.find(fragment), std::string::npos) << m;
+        }
+    };
+    expectOverrideError("launch_bar@angle=70deg", "70deg is not <= 55 deg");
+    expectOverrideError("launch_bar@angle=0.9 m", "length");
+    expectOverrideError("launch_bar@angel=40deg", "did you mean 'angle'?");
+    expectOverrideError("gear[tail]/oleo@orifice_area=1e-4 m^2", "main_left");
+    expectOverrideError("launch_bar@angle", "PATH=VALUE");
+    expectOverrideError("deck@wind_over_deck=15 kN", "speed");
+}
+
+TEST(ReadModel, SeedReplicaMaterialSetsDefaultsAndAttributesOverride) {
+    std::string text = defaultText();
+    text = replaced(text, "material=\"steel\"", "material=\"seed_replica\"");
+    text = replaced(text, "density=\"7850 kg/m^3\" E=\"205 GPa\" nu=\"0.29\"", "E=\"72 GPa\"");
+    const ReleaseElementParams e = readModel(ModelDocument::parse(text, "replica.xml")).holdback.element;
+    EXPECT_DOUBLE_EQ(e.density, 2700.0);  // from the material
+    EXPECT_DOUBLE_EQ(e.nu, 0.3);          // from the material
+    EXPECT_DOUBLE_EQ(e.E, 72e9);          // written: overrides the material's 70 GPa
+    EXPECT_DOUBLE_EQ(e.yield, 450e6);
+}
+
+TEST(ReadModel, AbsentElementsTakeDefaults) {
+    std::string text = defaultText();
+    text = replaced(text, "<deck wind_over_deck=\"0 kn\" bow_x=\"110 m\" bow_radius=\"2 m\"/>", "");
+    const ModelSpec m = readModel(ModelDocument::parse(text, "nodeck.xml"));
+    EXPECT_EQ(m.deck.bow_x, DeckSpec{}.bow_x);
+    EXPECT_EQ(m.deck.gravity, DeckSpec{}.gravity);
+}
+
+// --- Bad models -------------------------------------------------------------
+
+TEST(ReadModelErrors, MalformedXmlGivesTheParserLine) {
+    const std::string text = "<catapult_model version=\"1\">\n  <deck bow_x=\"110 m\"\n</catapult_model>\n";
+    try {
+        ModelDocument::parse(text, "bad.xml");
+        FAIL() << "malformed XML accepted";
+    } catch (const InputError& e) {
+        EXPECT_EQ(e.line, 2) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind("bad.xml:2: error: malformed XML", 0), 0u) << e.what();
+    }
+}
+
+TEST(ReadModelErrors, WrongRootAndTrailingElement) {
+    EXPECT_THROW(ModelDocument::parse("<model/>", "bad.xml"), InputError);
+    EXPECT_THROW(ModelDocument::parse("<catapult_model/>\n<deck/>", "bad.xml"), InputError);
+    EXPECT_THROW(ModelDocument::parse("", "bad.xml"), InputError);
+    EXPECT_THROW(ModelDocument::load("/nonexistent/model.xml"), InputError);
+}
+
+TEST(ReadModelErrors, UnknownElementWithDidYouMean) {
+    const std::string text = replaced(defaultText(), "<deck ", "<dekc ");
+    expectInputError(text, lineOf(text, "<dekc "),
+                     {"unknown element <dekc> in <catapult_model>", "did you mean <deck>?", "allowed:", "<simulation>"});
+}
+
+TEST(ReadModelErrors, ElementInTheWrongPlace) {
+    const std::string text = replaced(defaultText(), "<deck ", "<tyre/>\n  <deck ");
+    expectInputError(text, lineOf(text, "<tyre/>"), {"<tyre> is not allowed in <catapult_model>", "belongs in <gear>"});
+}
+
+TEST(ReadModelErrors, MisspelledAttributeWithDidYouMean) {
+    const std::string text = replaced(defaultText(), "orifice_area=\"3.0e-4 m^2\"", "orifce_area=\"3.0e-4 m^2\"");
+    expectInputError(text, lineOf(text, "orifce_area"),
+                     {"<gear name=\"nose\"><oleo> unknown attribute 'orifce_area'", "did you mean 'orifice_area'?",
+                      "allowed: piston_area, stroke"});
+}
+
+TEST(ReadModelErrors, WrongUnitNamesBothDimensions) {
+    const std::string text = replaced(defaultText(), "stroke=\"0.45 m\"", "stroke=\"0.45 kN\"");
+    expectInputError(text, lineOf(text, "stroke=\"0.45 kN\""),
+                     {"<gear name=\"nose\"><oleo> attribute 'stroke'", "force (N)", "expected length (m)"});
+}
+
+TEST(ReadModelErrors, OutOfRangeInTheDocumentedStyle) {
+    const std::string text = replaced(defaultText(), "orifice_area=\"3.0e-4 m^2\"", "orifice_area=\"-3e-4 m^2\"");
+    const int line = lineOf(text, "orifice_area=\"-3e-4");
+    expectInputError(text, line,
+                     {"bad.xml:" + std::to_string(line) +
+                      ": error: <gear name=\"nose\"><oleo> attribute 'orifice_area': -3e-4 m^2 is not > 0"});
+}
+
+TEST(ReadModelErrors, LaunchBarAngleOutsideItsRange) {
+    const std::string text = replaced(defaultText(), "angle=\"35 deg\"", "angle=\"60 deg\"");
+    expectInputError(text, lineOf(text, "angle=\"60 deg\""),
+                     {"<launch_bar> attribute 'angle': 60 deg is not <= 55 deg; allowed [30, 55] deg"});
+}
+
+TEST(ReadModelErrors, FractureStrainMustBeInZeroToOne) {
+    const std::string text = replaced(defaultText(), "fracture_strain=\"0.30\"", "fracture_strain=\"1.5\"");
+    expectInputError(text, lineOf(text, "fracture_strain"),
+                     {"<holdback><release_element> attribute 'fracture_strain': 1.5 is not <= 1; allowed (0, 1]"});
+}
+
+TEST(ReadModelErrors, MissingGear) {
+    std::string text = defaultText();
+    const std::size_t begin = text.find("  <gear name=\"main_right\"");
+    const std::size_t end = text.find("</gear>", begin) + std::string("</gear>").size();
+    ASSERT_NE(begin, std::string::npos);
+    text.erase(begin, end - begin);
+    expectInputError(text, lineOf(text, "<catapult_model"), {"missing <gear name=\"main_right\">"});
+}
+
+TEST(ReadModelErrors, DuplicateGear) {
+    const std::string text = replaced(defaultText(), "<gear name=\"main_right\"", "<gear name=\"main_left\"");
+    expectInputError(text, lineOf(text, "<gear name=\"main_left\"", 1),
+                     {"duplicate <gear name=\"main_left\">",
+                      "first at line " + std::to_string(lineOf(text, "<gear name=\"main_left\""))});
+}
+
+TEST(ReadModelErrors, UnknownGearNameSuggests) {
+    const std::string text = replaced(defaultText(), "<gear name=\"main_right\"", "<gear name=\"main_rigth\"");
+    expectInputError(text, lineOf(text, "main_rigth"), {"attribute 'name'", "did you mean 'main_right'?"});
+}
+
+TEST(ReadModelErrors, DuplicateSingleElement) {
+    const std::string text = replaced(defaultText(), "<deck ", "<deck/>\n  <deck ");
+    expectInputError(text, lineOf(text, "<deck ", 0) , {"duplicate <deck>", "first at line"});
+}
+
+TEST(ReadModelErrors, UltimateBelowYield) {
+    const std::string text = replaced(defaultText(), "ultimate=\"585 MPa\"", "ultimate=\"400 MPa\"");
+    expectInputError(text, lineOf(text, "ultimate=\"400 MPa\""),
+                     {"<holdback><release_element> ultimate 400 MPa is less than yield 450 MPa"});
+}
+
+TEST(ReadModelErrors, CrossFieldRules) {
+    const std::string base = defaultText();
+    {
+        const std::string t = replaced(base, "rim_radius=\"0.127 m\"", "rim_radius=\"0.3 m\"");
+        expectInputError(t, lineOf(t, "rim_radius=\"0.3 m\""), {"<gear name=\"nose\"><tyre> rim_radius 0.3 m is not < outer_radius 0.279 m"});
+    }
+    {
+        const std::string t = replaced(base, "track_length=\"103 m\"", "track_length=\"80 m\"");
+        expectInputError(t, lineOf(t, "track_length"), {"<catapult> track_length 80 m is less than power_stroke 91 m"});
+    }
+    {
+        const std::string t = replaced(base, "bow_x=\"110 m\"", "bow_x=\"90 m\"");
+        expectInputError(t, lineOf(t, "bow_x"), {"<deck> bow_x 90 m is not > the catapult power_stroke 91 m"});
+    }
+    {
+        const std::string t = replaced(base, "p0_high=\"12.0 MPa\"", "p0_high=\"0.5 MPa\"");
+        expectInputError(t, lineOf(t, "p0_high=\"0.5"), {"<gear name=\"nose\"><oleo> p0_high 0.5 MPa is not > p0 0.9 MPa"});
+    }
+    {
+        const std::string t = replaced(replaced(base, "output_interval=\"1 ms\"", "output_interval=\"800 ms\""),
+                                       "t_end=\"5.0 s\"", "t_end=\"0.5 s\"");
+        expectInputError(t, lineOf(t, "output_interval"), {"<simulation> output_interval 800 ms is longer than t_end 0.5 s"});
+    }
+    {
+        const std::string t = replaced(base, "mass=\"20000 kg\"", "mass=\"400 kg\"");
+        expectInputError(t, lineOf(t, "mass=\"400 kg\""), {"<aircraft> mass 400 kg is not larger than the gear unsprung masses"});
+    }
+    {
+        const std::string t = replaced(base, "wheel_spacing=\"0.25 m\"", "wheel_spacing=\"0.1 m\"");
+        expectInputError(t, lineOf(t, "wheel_spacing"), {"<gear name=\"nose\"> wheel_spacing 0.1 m is less than the tyre section_width"});
+    }
+}
+
+TEST(ReadModelErrors, AeroTableRules) {
+    const std::string base = defaultText();
+    {
+        const std::string t = replaced(base, "<point alpha=\"4 deg\"", "<point alpha=\"2 deg\"");
+        expectInputError(t, lineOf(t, "<point alpha=\"2 deg\"", 1),
+                         {"<aircraft><aero><point> attribute 'alpha': 2 deg is not greater than the previous row's 2 deg"});
+    }
+    {
+        std::string t = base;
+        const std::size_t first = t.find("      <point ");
+        const std::size_t last = t.find("</aero>");
+        t.replace(first, last - first, "      <point alpha=\"0 deg\" CL=\"0.05\" CD=\"0.035\" Cm=\"0\"/>\n    ");
+        expectInputError(t, lineOf(t, "<aero "), {"at least 2 <point", "found 1"});
+    }
+    {
+        const std::string t = replaced(base, "<point alpha=\"0 deg\" CL=\"0.0500\"", "<point alpha=\"0 deg\"");
+        expectInputError(t, lineOf(t, "<point alpha=\"0 deg\""), {"<aircraft><aero><point> attribute 'CL' is required"});
+    }
+}
+
+TEST(ReadModelErrors, RequiredGearPosition) {
+    const std::string text = replaced(defaultText(), "<gear name=\"nose\" x=\"4.675 m\" ", "<gear name=\"nose\" ");
+    expectInputError(text, lineOf(text, "<gear name=\"nose\""), {"<gear name=\"nose\"> attribute 'x' is required"});
+}
+
+TEST(ReadModelErrors, IntegerChoiceAndText) {
+    const std::string base = defaultText();
+    {
+        const std::string t = replaced(base, "wheels=\"2\"", "wheels=\"2.5\"");
+        expectInputError(t, lineOf(t, "wheels=\"2.5\""), {"attribute 'wheels': '2.5' is not a whole number"});
+    }
+    {
+        const std::string t = replaced(base, "fidelity=\"reduced\"", "fidelity=\"ful\"");
+        expectInputError(t, lineOf(t, "fidelity"), {"<simulation> attribute 'fidelity'", "did you mean 'full'?"});
+    }
+    {
+        const std::string t = replaced(base, "material=\"steel\"", "material=\"titanium\"");
+        expectInputError(t, lineOf(t, "titanium"), {"'titanium' is not one of steel, seed_replica"});
+    }
+    {
+        const std::string t = replaced(base, "<brake force=\"1.0 MN\"/>", "<brake force=\"1.0 MN\">fast</brake>");
+        expectInputError(t, lineOf(t, "fast"), {"<catapult><brake> contains text 'fast'"});
+    }
+}
+
+}  // namespace
+}  // namespace catapult
