@@ -46,6 +46,13 @@ struct Hand {
     double voltageFor(double F) const {
         return Z * (F / (BLOCKS * M_PH * emfPerSpeed()) + E * R / Z2);
     }
+    // Header's controller: current in phase with E, I = F_block/(m·E/v_s),
+    // U = |E + (R + jX)·I|.
+    double inPhaseCurrent(double F) const { return F / BLOCKS / (M_PH * emfPerSpeed()); }
+    double inPhaseVoltage(double F) const {
+        const double I = inPhaseCurrent(F);
+        return std::hypot(E + R * I, X * I);
+    }
     double current(double U, double th) const {
         const std::complex<double> I =
             (std::polar(U, th) - std::complex<double>(E, 0.0)) / std::complex<double>(R, X);
@@ -126,15 +133,16 @@ TEST(LinearMotor, ControllerDeliversCommandedThrustWithinLimits) {
         EXPECT_NEAR(op.force, Fc, tol(Fc)) << "v = " << v;
         EXPECT_FALSE(op.voltage_limited) << "v = " << v;
         EXPECT_FALSE(op.power_limited) << "v = " << v;
-        // Header: U at the max-thrust angle, sinθ = X/Z.
-        const double U = h.voltageFor(Fc);
+        // Header: current in phase with the EMF.
+        const double U = h.inPhaseVoltage(Fc), I = h.inPhaseCurrent(Fc);
         EXPECT_NEAR(op.voltage, U, tol(U)) << "v = " << v;
-        EXPECT_NEAR(motor.thrust(v, op.voltage, h.maxAngle()), Fc, 1e-8 * Fc) << "v = " << v;
         EXPECT_NEAR(op.power, Fc * v, tol(Fc * v)) << "v = " << v;
-        const double I = h.current(U, h.maxAngle());
         EXPECT_NEAR(op.current, I, tol(I)) << "v = " << v;
         EXPECT_NEAR(op.copper_loss, BLOCKS * M_PH * I * I * R, tol(BLOCKS * M_PH * I * I * R))
             << "v = " << v;
+        // The same thrust from Eq. 24 at the commanded voltage and its load angle.
+        const double th = std::atan2(h.X * I, h.E + R * I);
+        EXPECT_NEAR(motor.thrust(v, op.voltage, th), Fc, 1e-8 * Fc) << "v = " << v;
     }
 }
 
@@ -182,15 +190,18 @@ TEST(LinearMotor, PowerLimitCapsForceTimesSpeed) {
     const double v = 103.0, Fc = 640e3;  // F·v = 65.9 MW > 60 MW
     const MotorOperatingPoint op = motor.control(v, Fc);
     EXPECT_TRUE(op.power_limited);
-    // At the max-thrust angle 582.5 kN needs U ≈ 389.5 V < 620.6 V (= 1520/√6).
     const Hand h(v);
-    const double F = P_MAX / v;
-    ASSERT_LT(h.voltageFor(F), U_LINE_PEAK_MAX / kSqrt6);
+    const double F = P_MAX / v;  // 582.5 kN
+    const double Umax = U_LINE_PEAK_MAX / kSqrt6;
+    // In phase it would need ≈ 691 V > 620.6 V, so U is held at the limit and
+    // the load angle advanced (header): the power-limited thrust is still delivered.
+    ASSERT_GT(h.inPhaseVoltage(F), Umax);
+    ASSERT_LT(h.voltageFor(F), Umax);
     EXPECT_FALSE(op.voltage_limited);
     EXPECT_NEAR(op.force, F, tol(F));
     EXPECT_NEAR(op.force * v, P_MAX, tol(P_MAX));
     EXPECT_NEAR(op.power, P_MAX, tol(P_MAX));
-    EXPECT_NEAR(op.voltage, h.voltageFor(F), tol(h.voltageFor(F)));
+    EXPECT_NEAR(op.voltage, Umax, tol(Umax));
 }
 
 TEST(LinearMotor, ProgrammedThrustHoldsTakeTensionThenRisesLinearlyThenHolds) {

@@ -149,7 +149,10 @@ TEST(OleoStrut, NoseStrutAirSpringStaysFiniteOverTheWholeStroke) {
     //   s_lock = S_H0 + V_s/A ≈ 0.4425 m < stroke 0.45 m
     // (5.0 L of gas against A·stroke = 5.085 L swept). Past s_lock the power law
     // has a negative base. This checks the strut at 1 mm spacing to the end.
-    const OleoStrutParams p = noseStrut();
+    // The default model's nose strut has V0_high = 2.2 L for this reason
+    // (data/models/uav20t.xml); the reference sheet's 2.0 L would lock.
+    OleoStrutParams p = noseStrut();
+    p.V0_high = 2.2e-3;
     const OleoStrut strut(p);
     const HandAirSpring hand(p);
     const double Vs = (p.V0 - p.piston_area * hand.sh0()) + p.V0_high;
