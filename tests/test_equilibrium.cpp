@@ -15,7 +15,7 @@ using namespace SimTK;
 const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
 
 struct Balance {
-    double gear_loads = 0, weight = 0, bar_down = 0, holdback_down = 0, angle = 0;
+    double gear_loads = 0, weight = 0, bar_down = 0, holdback_down = 0, thrust_down = 0, angle = 0;
     double max_udot = 0, position_error = 0, holdback_force = 0;
 };
 
@@ -28,18 +28,25 @@ Balance hookupBalance(const std::vector<std::string>& overrides) {
     for (const GearForce* g : m.gears) b.gear_loads += g->report(h.state).normal;
     b.weight = spec.aircraft.mass * spec.deck.gravity;
     b.angle = m.launchBarAngle(h.state);
-    b.bar_down = m.launchBarForce(h.state) * std::sin(b.angle);
+    // The whole engagement force, not only its axial part: the 40 kg bar is
+    // carried partly by the shuttle. Simbody's reaction "on body 1" reads as
+    // the negative of the shuttle's force on the bar (see launchBarForce()).
+    const Vec3 on_bar_G = -(m.launch_bar.getBodyRotation(h.state) *
+                            m.engagement.getBallReactionForceOnBody1(h.state));
+    b.bar_down = -on_bar_G[2];
     const HoldbackReport hb = m.holdback->report(h.state);
     b.holdback_down = -hb.force_on_fitting_G[2];
     b.holdback_force = hb.element.force;
+    // The aircraft sits nose down, so the thrust line points slightly down too.
+    b.thrust_down = -m.airframe->report(h.state).thrust_force_G[2];
     b.max_udot = h.state.getUDot().normInf();
     b.position_error = h.state.getQErr().normInf();
     return b;
 }
 
-TEST(Hookup, GearLoadsCarryWeightPlusLaunchBarAndHoldbackPull) {
+TEST(Hookup, GearLoadsCarryWeightPlusLaunchBarHoldbackAndThrustPull) {
     const Balance b = hookupBalance({});
-    const double expected = b.weight + b.bar_down + b.holdback_down;
+    const double expected = b.weight + b.bar_down + b.holdback_down + b.thrust_down;
     // 0.1 %: the acceptance bound for the static solve.
     EXPECT_NEAR(b.gear_loads, expected, 1e-3 * expected);
     EXPECT_GT(b.bar_down, 0.0) << "take-tension pulls the nose down through the bar";
@@ -64,7 +71,7 @@ TEST_P(HookupAngle, AssemblesAtTheSpecifiedLaunchBarAngle) {
     const double deg = GetParam();
     const Balance b = hookupBalance({"launch_bar@angle=" + std::to_string(deg) + " deg"});
     EXPECT_NEAR(b.angle * 180 / Pi, deg, 1e-3);  // the hook-up iterates to 1e-5 rad
-    const double expected = b.weight + b.bar_down + b.holdback_down;
+    const double expected = b.weight + b.bar_down + b.holdback_down + b.thrust_down;
     EXPECT_NEAR(b.gear_loads, expected, 1e-3 * expected);
 }
 
