@@ -14,7 +14,7 @@ using namespace SimTK;
 namespace {
 
 constexpr double kAngleTolerance = 1e-5;   // rad, bar angle match
-constexpr int kMaxIterations = 8;
+constexpr int kMaxIterations = 12;
 
 Vec3 axleExtendedB(const GearSpec& g) {
     return Vec3(g.x, g.y, g.z) - g.length * Vec3(-std::sin(g.rake), 0, std::cos(g.rake));
@@ -107,6 +107,7 @@ Hookup solveHookup(const ModelSpec& spec) {
     // height until the tensioned bar sits at its specified angle.
     Hookup h;
     std::unique_ptr<LaunchModel> prev = std::move(a);
+    double tow_prev = 0, phi_prev = 0;
     opt.thrust = true;
     opt.take_tension = true;
     for (int it = 0; it < kMaxIterations; ++it) {
@@ -126,7 +127,15 @@ Hookup solveHookup(const ModelSpec& spec) {
             h.model = std::move(prev);
             break;
         }
-        opt.tow_height = pivot_z - L * std::sin(lb.angle);
+        // Fixed point first (the bar's pivot height as if it stayed put), then
+        // secant steps: at large angles the bar's pull moves the pivot enough
+        // for the fixed point to converge slowly.
+        double next = pivot_z - L * std::sin(lb.angle);
+        if (it > 0 && std::abs(phi - phi_prev) > 1e-12)
+            next = opt.tow_height - (phi - lb.angle) * (opt.tow_height - tow_prev) / (phi - phi_prev);
+        tow_prev = opt.tow_height;
+        phi_prev = phi;
+        opt.tow_height = next;
         if (opt.tow_height < 0.0) throw InputError(spec.source, 0, fmt::format("<launch_bar> attribute 'angle': {:.2f} deg cannot be assembled: the bar would reach "
             "{:.3f} m below the deck from its pivot {:.3f} m above it (allowed up to {:.2f} deg)",
             lb.angle * 180 / Pi, -opt.tow_height, pivot_z,
