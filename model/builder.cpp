@@ -19,13 +19,18 @@ Rotation strutFrame(double rake) { return Rotation(-Pi / 2 - rake, YAxis); }
 // Pin frames: z of the mobilizer frame along body y (axles, launch bar pivot).
 Rotation axleFrame() { return Rotation(-Pi / 2, XAxis); }
 
+}  // namespace
+
 UnitVec3 strutAxis(double rake) { return UnitVec3(-std::sin(rake), 0, std::cos(rake)); }
 
 Vec3 axleExtended(const GearSpec& g) {
     return Vec3(g.x, g.y, g.z) - g.length * Vec3(strutAxis(g.rake));
 }
 
-}  // namespace
+double pitchAngle(const Rotation& R_GB) {
+    const Vec3 x = R_GB.x();
+    return std::atan2(x[2], std::sqrt(x[0] * x[0] + x[1] * x[1]));
+}
 
 double launchSettingHoldForce(const ModelSpec& spec) {
     const auto& c = spec.catapult;

@@ -22,6 +22,13 @@
 
 namespace catapult {
 
+/// Strut axis in body axes, pointing up (compression): (−sin r, 0, cos r).
+SimTK::UnitVec3 strutAxis(double rake);
+/// The gear's axle with the strut fully extended, body axes, m.
+SimTK::Vec3 axleExtended(const GearSpec& g);
+/// Pitch of the body x axis above the deck plane (rad, nose up +).
+double pitchAngle(const SimTK::Rotation& R_GB);
+
 /// Options for the pre-launch phases (used while solving the hook-up).
 struct BuildOptions {
     double tow_height = 0.2;     ///< shuttle engagement point above the deck, m

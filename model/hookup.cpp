@@ -16,23 +16,14 @@ namespace {
 constexpr double kAngleTolerance = 1e-5;   // rad, bar angle match
 constexpr int kMaxIterations = 12;
 
-Vec3 axleExtendedB(const GearSpec& g) {
-    return Vec3(g.x, g.y, g.z) - g.length * Vec3(-std::sin(g.rake), 0, std::cos(g.rake));
-}
-
 // Fuselage pose with both gear just touching the deck at zero stroke.
 Transform guessPose(const ModelSpec& spec) {
     const GearSpec& n = spec.gears[0];
     const GearSpec& m = spec.gears[1];
-    const Vec3 an = axleExtendedB(n), am = axleExtendedB(m);
+    const Vec3 an = axleExtended(n), am = axleExtended(m);
     const double theta = ((n.tyre.outer_radius - an[2]) - (m.tyre.outer_radius - am[2])) / (an[0] - am[0]);
     const double h = m.tyre.outer_radius - am[2] - am[0] * theta;
     return Transform(Rotation(-theta, YAxis), Vec3(0, 0, h));
-}
-
-double pitchOf(const Rotation& R_GB) {
-    const Vec3 x = R_GB.x();
-    return std::atan2(x[2], std::sqrt(x[0] * x[0] + x[1] * x[1]));
 }
 
 // Assemble the launch bar engagement: only the bar angle and the shuttle move.
@@ -74,8 +65,8 @@ Hookup solveHookup(const ModelSpec& spec) {
     const auto& lb = spec.launch_bar;
     const double L = lb.length;
     const Transform X_GB0 = guessPose(spec);
-    const double theta0 = pitchOf(X_GB0.R());
-    const Vec3 pivot0 = X_GB0 * (axleExtendedB(spec.gears[0]) + Vec3(lb.pivot_x, 0, lb.pivot_z));  // on the cylinder
+    const double theta0 = pitchAngle(X_GB0.R());
+    const Vec3 pivot0 = X_GB0 * (axleExtended(spec.gears[0]) + Vec3(lb.pivot_x, 0, lb.pivot_z));  // on the cylinder
 
     // Phase A: the aircraft on its gear, engine idle, no tension, no holdback.
     BuildOptions opt;

@@ -45,11 +45,6 @@ struct EventLog {
     void note(double t, const std::string& what) { order.push_back(fmt::format("{:.6f} {}", t, what)); }
 };
 
-double pitchOf(const Rotation& R) {
-    const Vec3 x = R.x();
-    return std::atan2(x[2], std::sqrt(x[0] * x[0] + x[1] * x[1]));
-}
-
 // Release: the neck strain reaches the fracture strain ε_m.
 class ReleaseWitness final : public TriggeredEventHandler {
 public:
@@ -163,33 +158,31 @@ EnergyBooks energyBooks(const LaunchModel& m, const State& s, double event_loss)
     return e;
 }
 
-// The first mobilizer with a non-finite coordinate or speed, if any.
+// The component a mobilized body belongs to, for messages.
+std::string componentName(const LaunchModel& m, MobilizedBodyIndex i) {
+    if (i == m.fuselage.getMobilizedBodyIndex()) return "fuselage";
+    if (i == m.shuttle.getMobilizedBodyIndex()) return "shuttle";
+    if (i == m.launch_bar.getMobilizedBodyIndex()) return "launch bar";
+    for (std::size_t g = 0; g < m.pistons.size(); ++g) {
+        if (i == m.pistons[g].getMobilizedBodyIndex()) return "gear " + m.spec.gears[g].name + " strut";
+        for (const auto& w : m.wheels[g])
+            if (i == w.getMobilizedBodyIndex()) return "gear " + m.spec.gears[g].name + " wheel";
+    }
+    return fmt::format("body {}", int(i));
+}
+
+// The first component with a non-finite coordinate, speed or force state, if any.
 std::string nonFinite(const LaunchModel& m, const State& s) {
     for (MobilizedBodyIndex i(1); i < m.matter.getNumBodies(); ++i) {
         const MobilizedBody& b = m.matter.getMobilizedBody(i);
         for (int k = 0; k < b.getNumQ(s); ++k)
-            if (!std::isfinite(b.getOneQ(s, k))) return fmt::format("body {} coordinate {}", int(i), k);
+            if (!std::isfinite(b.getOneQ(s, k))) return componentName(m, i);
         for (int k = 0; k < b.getNumU(s); ++k)
-            if (!std::isfinite(b.getOneU(s, k))) return fmt::format("body {} speed {}", int(i), k);
+            if (!std::isfinite(b.getOneU(s, k))) return componentName(m, i);
     }
     for (int k = 0; k < s.getNZ(); ++k)
-        if (!std::isfinite(s.getZ()[k])) return fmt::format("force state {}", k);
+        if (!std::isfinite(s.getZ()[k])) return fmt::format("force element state {}", k);
     return {};
-}
-
-std::string bodyName(const LaunchModel& m, const std::string& what) {
-    // Map "body N" to a component name for messages.
-    for (std::size_t g = 0; g < m.pistons.size(); ++g) {
-        if (what.rfind(fmt::format("body {} ", int(m.pistons[g].getMobilizedBodyIndex())), 0) == 0)
-            return "gear " + m.spec.gears[g].name + " strut";
-        for (const auto& w : m.wheels[g])
-            if (what.rfind(fmt::format("body {} ", int(w.getMobilizedBodyIndex())), 0) == 0)
-                return "gear " + m.spec.gears[g].name + " wheel";
-    }
-    if (what.rfind(fmt::format("body {} ", int(m.fuselage.getMobilizedBodyIndex())), 0) == 0) return "fuselage";
-    if (what.rfind(fmt::format("body {} ", int(m.shuttle.getMobilizedBodyIndex())), 0) == 0) return "shuttle";
-    if (what.rfind(fmt::format("body {} ", int(m.launch_bar.getMobilizedBodyIndex())), 0) == 0) return "launch bar";
-    return what;
 }
 
 const std::vector<std::string> kColumns = {
@@ -258,7 +251,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         max_release_force = std::max(max_release_force, h.element.force);
         const double e_bal = energyBooks(m, st, log.event_energy_loss).balance() - balance0;
         res.series.rows.push_back({
-            st.getTime(), X.p()[0] - x0, X.p()[2], v[0], v[2], a[0], pitchOf(X.R()) * kDeg,
+            st.getTime(), X.p()[0] - x0, X.p()[2], v[0], v[2], a[0], pitchAngle(X.R()) * kDeg,
             -dot(w, Vec3(X.R().y())) * kDeg, n.normal, l.normal + r.normal, n.stroke,
             0.5 * (l.stroke + r.stroke), h.element.force, m.launchBarForce(st), c.motor.force,
             af.aero.airspeed, af.aero.alpha * kDeg, a[2], l.normal, r.normal, l.stroke, r.stroke,
@@ -270,7 +263,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         const std::string bad = nonFinite(m, st);
         if (!bad.empty())
             throw RunError(fmt::format("{}: the state became NaN at t = {:.4f} s (divergence)",
-                                       bodyName(m, bad), st.getTime()));
+                                       bad, st.getTime()));
         m.system.realize(st, Stage::Position);
         if (m.engaged(st)) {
             const double err = m.engagement.getPositionErrors(st).norm();

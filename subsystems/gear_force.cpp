@@ -1,6 +1,7 @@
 #include "subsystems/gear_force.h"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace catapult {
 
@@ -9,25 +10,24 @@ using namespace SimTK;
 GearForce::GearForce(std::string name, const GeneralForceSubsystem& forces,
                      const MobilizedBody& fuselage, const MobilizedBody::Slider& piston,
                      std::vector<MobilizedBody> wheels, const UnitVec3& axis_B,
-                     const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck,
-                     std::function<Vec3(const State&)> extra_load)
+                     const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck)
     : name_(std::move(name)), forces_(forces), fuselage_(fuselage), piston_(piston),
-      wheels_(std::move(wheels)), axis_B_(axis_B), strut_(strut), tyre_(tyre), deck_(deck),
-      extra_load_(std::move(extra_load)) {}
+      wheels_(std::move(wheels)), axis_B_(axis_B), strut_(strut), tyre_(tyre), deck_(deck) {
+    if (wheels_.empty() || wheels_.size() > kMaxWheels)
+        throw std::invalid_argument("gear " + name_ + ": one or two wheels");
+}
 
 void GearForce::realizeTopology(State& s) const {
     z_.allocate(s, forces_.getMySubsystemIndex(), 2 * static_cast<int>(wheels_.size()) + 2);
 }
 
-void GearForce::evaluate(const State& s, GearReport& r, std::vector<Wheel>& w) const {
+void GearForce::evaluate(const State& s, GearReport& r, std::array<Wheel, kMaxWheels>& w) const {
     const int nw = static_cast<int>(wheels_.size());
-    w.resize(nw);
-    r.tyres.resize(nw);
+    r.wheels = nw;
     r.stroke = piston_.getOneQ(s, 0);
     r.stroke_rate = piston_.getOneU(s, 0);
     r.normal = 0;
     r.max_deflection = -1e9;
-    r.stored_energy = strut_.airEnergy(r.stroke) + strut_.stopEnergy(r.stroke);
     r.dissipation_rate = 0;
     Vec3 F_lower(0);
     for (int i = 0; i < nw; ++i) {
@@ -48,7 +48,6 @@ void GearForce::evaluate(const State& s, GearReport& r, std::vector<Wheel>& w) c
         r.tyres[i] = wh.c;
         r.normal += wh.c.normal;
         r.max_deflection = std::max(r.max_deflection, tyre_.params().outer_radius - h);
-        r.stored_energy += tyre_.elasticEnergy(wh.c.deflection);
         // The slip power (the tread's small elastic wind-up included) is booked
         // as dissipated by the tyre.
         const double v_slip = wh.v[0] - wh.omega * wh.c.rolling_radius;
@@ -57,7 +56,6 @@ void GearForce::evaluate(const State& s, GearReport& r, std::vector<Wheel>& w) c
         const double d_roll = -(wh.c.spin_torque + wh.c.fx * wh.c.rolling_radius) * wh.omega;
         r.dissipation_rate += (wh.c.deflection > 0 ? d_radial : 0.0) + d_slip + d_roll;
     }
-    if (extra_load_) F_lower += extra_load_(s);
     const Vec3 a_G = fuselage_.getBodyRotation(s) * Vec3(axis_B_);
     r.side_load = (F_lower - dot(F_lower, a_G) * a_G).norm();
     r.strut = strut_.forces(r.stroke, r.stroke_rate, r.side_load);
@@ -67,15 +65,17 @@ void GearForce::evaluate(const State& s, GearReport& r, std::vector<Wheel>& w) c
 
 GearReport GearForce::report(const State& s) const {
     GearReport r;
-    std::vector<Wheel> w;
+    std::array<Wheel, kMaxWheels> w;
     evaluate(s, r, w);
+    r.stored_energy = strut_.airEnergy(r.stroke) + strut_.stopEnergy(r.stroke);
+    for (int i = 0; i < r.wheels; ++i) r.stored_energy += tyre_.elasticEnergy(r.tyres[i].deflection);
     return r;
 }
 
 void GearForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vector_<Vec3>&,
                           Vector& mobilityForces) const {
     GearReport r;
-    std::vector<Wheel> w;  // small; the gear has one or two wheels
+    std::array<Wheel, kMaxWheels> w;
     evaluate(s, r, w);
     piston_.applyOneMobilityForce(s, 0, -r.strut.total(), mobilityForces);
     const int nw = static_cast<int>(wheels_.size());

@@ -5,7 +5,7 @@
 /// the results, and writes the derivatives of its z block
 ///   [κ₀, α₀, κ₁, α₁, …, D_strut, D_tyre]
 /// (tyre slip states, then the energy the strut and the tyres dissipated, J).
-#include <functional>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,22 +24,22 @@ struct GearReport {
     double side_load = 0;                 ///< N
     double normal = 0;                    ///< deck normal force, all wheels, N
     double max_deflection = -1;           ///< largest tyre deflection (negative: airborne), m
-    std::vector<TyreContact> tyres;
-    double stored_energy = 0;             ///< gas + end stops + tyre radial + tyre slip, J
+    int wheels = 0;
+    std::array<TyreContact, 2> tyres{};   ///< the first `wheels` are used
+    double stored_energy = 0;             ///< gas + end stops + tyre radial, J (report() only)
     double dissipated_strut = 0, dissipated_tyre = 0;  ///< J (integrals)
     double dissipation_rate = 0;          ///< W
 };
 
 class GearForce final : public SimTK::Force::Custom::Implementation {
 public:
-    /// extra_load: further external force (ground frame, N) on the piston and
-    /// wheels, e.g. holdback and launch bar loads on the nose gear; it enters
-    /// the bearing side load only.
+    /// At most two wheels (the reader enforces it). The bearing side load is
+    /// the tyres' force normal to the strut (the launch bar and holdback load
+    /// the cylinder, not the bearings).
     GearForce(std::string name, const SimTK::GeneralForceSubsystem& forces,
               const SimTK::MobilizedBody& fuselage, const SimTK::MobilizedBody::Slider& piston,
               std::vector<SimTK::MobilizedBody> wheels, const SimTK::UnitVec3& axis_B,
-              const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck,
-              std::function<SimTK::Vec3(const SimTK::State&)> extra_load = {});
+              const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck);
 
     GearReport report(const SimTK::State& s) const;
     const std::string& name() const { return name_; }
@@ -60,7 +60,9 @@ private:
         TyreContact c;
         SimTK::Vec3 F;             // force on the wheel centre, ground
     };
-    void evaluate(const SimTK::State& s, GearReport& r, std::vector<Wheel>& w) const;
+    static constexpr int kMaxWheels = 2;
+    // Forces and dissipation rate, no stored energies (not needed to step).
+    void evaluate(const SimTK::State& s, GearReport& r, std::array<Wheel, kMaxWheels>& w) const;
 
     std::string name_;
     const SimTK::GeneralForceSubsystem& forces_;
@@ -71,7 +73,6 @@ private:
     OleoStrut strut_;
     AnalyticTyre tyre_;
     DeckSurface deck_;
-    std::function<SimTK::Vec3(const SimTK::State&)> extra_load_;
     ZBlock z_;
 };
 

@@ -16,7 +16,7 @@ const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav2
 
 struct Balance {
     double gear_loads = 0, weight = 0, bar_down = 0, holdback_down = 0, thrust_down = 0, angle = 0;
-    double max_udot = 0, position_error = 0, holdback_force = 0;
+    double max_udot = 0, position_error = 0, holdback_force = 0, holdback_aft = 0, pull_forward = 0;
 };
 
 Balance hookupBalance(const std::vector<std::string>& overrides) {
@@ -37,6 +37,10 @@ Balance hookupBalance(const std::vector<std::string>& overrides) {
     const HoldbackReport hb = m.holdback->report(h.state);
     b.holdback_down = -hb.force_on_fitting_G[2];
     b.holdback_force = hb.element.force;
+    b.holdback_aft = -hb.force_on_fitting_G[0];
+    // What pulls forward: the take-tension through the frictionless shuttle
+    // and the thrust's horizontal part.
+    b.pull_forward = spec.catapult.profile.take_tension + m.airframe->report(h.state).thrust_force_G[0];
     // The aircraft sits nose down, so the thrust line points slightly down too.
     b.thrust_down = -m.airframe->report(h.state).thrust_force_G[2];
     b.max_udot = h.state.getUDot().normInf();
@@ -60,8 +64,10 @@ TEST(Hookup, HoldingLoadStaysBelowTheReleaseElementYield) {
     const ModelSpec spec = loadModel(kModel);
     const Balance b = hookupBalance({});
     const auto& e = spec.holdback.element;
-    // Thrust (71.2 kN) and take-tension (40 kN) pull about 110 kN (parameters.md).
-    EXPECT_NEAR(b.holdback_force, 115e3, 10e3);
+    // Thrust (71.2 kN) and take-tension (40 kN) pull about 110 kN (parameters.md);
+    // the holdback holds all of it (0.1 %: the static solve's bound).
+    EXPECT_NEAR(b.holdback_aft, b.pull_forward, 1e-3 * b.pull_forward);
+    EXPECT_GT(b.holdback_force, b.holdback_aft) << "the holdback falls aft, so its tension exceeds its pull";
     EXPECT_LT(b.holdback_force, e.yield * e.neck_area);
 }
 

@@ -30,11 +30,12 @@ protected:
         }
         return *it->second;
     }
+    // The column at time t, linear between output rows.
     static double at(const std::string& column, double t) {
         const auto ts = result_->series.column("t_s");
         const auto c = result_->series.column(column);
-        for (std::size_t i = 0; i < ts.size(); ++i)
-            if (ts[i] >= t - 1e-12) return c[i];
+        for (std::size_t i = 1; i < ts.size(); ++i)
+            if (ts[i] >= t) return c[i - 1] + (c[i] - c[i - 1]) * (t - ts[i - 1]) / (ts[i] - ts[i - 1]);
         return c.back();
     }
     static ModelSpec* spec_;
@@ -59,9 +60,13 @@ TEST_F(DefaultLaunch, EndSpeedNearTheLaunchSetting) {
 
 TEST_F(DefaultLaunch, StrokeEndsInsideThePowerStroke) {
     const double t_end = key("stroke_end_time_s");
-    // The stroke-end witness stops the integrator where the shuttle is at 91 m.
-    EXPECT_NEAR(at("shuttle_x_m", t_end), spec_->catapult.power_stroke, 0.05);
-    EXPECT_LT(at("x_m", t_end), spec_->catapult.power_stroke + 0.5);
+    // The stroke-end witness stops the integrator where the shuttle is at 91 m;
+    // 1 cm: 1 ms interpolation between rows (a·dt²/8 ≈ 4 µm) and event
+    // localisation, at 74 m/s far below 1 cm.
+    EXPECT_NEAR(at("shuttle_x_m", t_end), spec_->catapult.power_stroke, 0.01);
+    // The CG moves with the shuttle except for the launch bar's swing as the
+    // nose strut strokes (a 0.9 m bar: well under 0.5 m).
+    EXPECT_NEAR(at("x_m", t_end), spec_->catapult.power_stroke, 0.5);
     EXPECT_LT(key("stroke_length_m"), spec_->catapult.track_length);
 }
 
@@ -88,7 +93,9 @@ TEST_F(DefaultLaunch, EventsInPhysicalOrder) {
 }
 
 TEST_F(DefaultLaunch, HoldbackCarriesNothingAfterRelease) {
-    const double t = key("release_time_s") + 2 * spec_->holdback.element.removal_time;
+    // After the removal time (plus one output interval for the sampling) nothing is left.
+    const double t = key("release_time_s") + spec_->holdback.element.removal_time +
+                     spec_->simulation.output_interval;
     EXPECT_EQ(at("holdback_force_N", t), 0.0);
     EXPECT_EQ(at("holdback_force_N", spec_->simulation.t_end), 0.0);
 }
