@@ -116,13 +116,13 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
 
     ThrustProfileParams profile = spec.catapult.profile;
     if (profile.hold_force <= 0) profile.hold_force = launchSettingHoldForce(spec);
-    if (!o.take_tension) profile.take_tension = 0;
+    profile.take_tension *= o.load_factor;
     auto* cat = new CatapultForce(forces, shuttle, spec.catapult.motor, profile, spec.catapult.brake);
     Force::Custom(forces, cat);
     catapult = cat;
 
     EngineParams engine = ac.engine;
-    if (!o.thrust) engine.static_thrust = 0;
+    engine.static_thrust *= o.load_factor;
     auto* af = new AirframeForce(forces, fuselage, ac.aero, engine, spec.deck.wind_over_deck);
     Force::Custom(forces, af);
     airframe = af;
@@ -135,9 +135,6 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
         gears.push_back(gf);
     }
 
-    auto* rd = new RelaxationDamper(forces, matter, 20.0);
-    Force::Custom(forces, rd);
-    relax = rd;
 
     if (extend) extend(*this);
     system.realizeTopology();

@@ -18,7 +18,6 @@
 #include "subsystems/catapult_force.h"
 #include "subsystems/gear_force.h"
 #include "subsystems/holdback_force.h"
-#include "subsystems/relaxation_damper.h"
 
 namespace catapult {
 
@@ -32,8 +31,7 @@ double pitchAngle(const SimTK::Rotation& R_GB);
 /// Options for the pre-launch phases (used while solving the hook-up).
 struct BuildOptions {
     double tow_height = 0.2;     ///< shuttle engagement point above the deck, m
-    bool thrust = true;          ///< engine at full power
-    bool take_tension = true;    ///< shuttle pre-tension applied
+    double load_factor = 1.0;    ///< share of the engine's thrust and the take-tension applied
 };
 
 class LaunchModel {
@@ -63,7 +61,6 @@ public:
     const HoldbackForce* holdback = nullptr;
     const CatapultForce* catapult = nullptr;
     const AirframeForce* airframe = nullptr;
-    const RelaxationDamper* relax = nullptr;
 
     SimTK::Vec3 pivot_P;          ///< launch bar pivot on the nose piston
     double fuselage_mass = 0;

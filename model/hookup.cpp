@@ -1,7 +1,9 @@
 // Solving the tensioned hook-up before t = 0 (see builder.h).
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
+#include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "model/builder.h"
@@ -15,74 +17,216 @@ namespace {
 
 constexpr double kAngleTolerance = 1e-5;   // rad, bar angle match
 constexpr int kMaxIterations = 12;
+constexpr int kLoadSteps = 4;    // continuation steps of the first loaded solve
 
-// Fuselage pose with both gear just touching the deck at zero stroke.
-Transform guessPose(const ModelSpec& spec) {
+// Starting guess of the static solve: the weight shared between the gears
+// by the lever rule, each strut at the stroke where its air spring carries
+// its share (on the top-out stop if the preload exceeds it) and each tyre at
+// the deflection where it does. The launch bar's weight and the holdback are
+// left for Newton's method.
+struct Guess {
+    Transform pose;
+    std::vector<double> strokes;
+};
+
+double solveMonotonic(const std::function<double(double)>& f, double target, double lo, double hi) {
+    for (int i = 0; i < 200 && hi - lo > 1e-12; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (f(mid) < target ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+}
+
+Guess guessPose(const ModelSpec& spec) {
+    const double W = spec.aircraft.mass * spec.deck.gravity;
     const GearSpec& n = spec.gears[0];
     const GearSpec& m = spec.gears[1];
-    const Vec3 an = axleExtended(n), am = axleExtended(m);
-    const double theta = ((n.tyre.outer_radius - an[2]) - (m.tyre.outer_radius - am[2])) / (an[0] - am[0]);
-    const double h = m.tyre.outer_radius - am[2] - am[0] * theta;
-    return Transform(Rotation(-theta, YAxis), Vec3(0, 0, h));
+    const double xn = axleExtended(n)[0], xm = axleExtended(m)[0];
+    const double Fn = W * (0 - xm) / (xn - xm);
+    const double Fm = (W - Fn) / (spec.gears.size() - 1);
+    Guess g;
+    std::vector<Vec3> axles;
+    for (std::size_t i = 0; i < spec.gears.size(); ++i) {
+        const GearSpec& gs = spec.gears[i];
+        const double F = std::max(i == 0 ? Fn : Fm, 0.0);
+        const OleoStrut strut(gs.oleo);
+        const double F0 = strut.airForce(0.0);
+        const double s = F <= F0 ? -(F0 - F) / gs.oleo.stop_stiffness
+                                 : solveMonotonic([&](double x) { return strut.airForce(x); }, F, 0.0, gs.oleo.stroke);
+        const AnalyticTyre tyre(gs.tyre);
+        const double d = solveMonotonic([&](double x) { return tyre.elasticLoad(x); }, F / gs.wheels, 0.0,
+                                        gs.tyre.outer_radius - gs.tyre.rim_radius);
+        g.strokes.push_back(s);
+        const Vec3 axle = axleExtended(gs) + s * Vec3(strutAxis(gs.rake));
+        axles.push_back(Vec3(axle[0], axle[1], gs.tyre.outer_radius - d - axle[2]));  // [2]: origin height it asks for
+    }
+    // Pitch and height that put the nose and the first main axle where asked
+    // (small pitch: z_axle = h + θ·x_axle + z_body).
+    const double theta = (axles[0][2] - axles[1][2]) / (axles[0][0] - axles[1][0]);
+    const double h = axles[1][2] - axles[1][0] * theta;
+    g.pose = Transform(Rotation(-theta, YAxis), Vec3(0, 0, h));
+    return g;
 }
 
-// Assemble the launch bar engagement: only the bar angle and the shuttle move.
-void assembleEngagement(const LaunchModel& m, State& s) {
-    Assembler asmb(m.system);
-    asmb.setAccuracy(1e-12);
-    for (MobilizedBodyIndex i(1); i < m.matter.getNumBodies(); ++i) {
-        if (i != m.launch_bar.getMobilizedBodyIndex() && i != m.shuttle.getMobilizedBodyIndex())
-            asmb.lockMobilizer(i);
-    }
-    try {
-        asmb.assemble(s);
-    } catch (const std::exception& e) {
-        throw InputError(m.spec.source, 0, fmt::format("<launch_bar> attribute 'angle': {:.2f} deg cannot be assembled with the shuttle ({})",
-            m.spec.launch_bar.angle * 180 / Pi, e.what()));
-    }
+// Place the launch bar and the shuttle for a fuselage pose X_GB (pitch θ):
+// the bar's tip on the shuttle's engagement point at the tow height, on the
+// forward-pointing branch. The pivot is fixed to the fuselage, so the bar's
+// angle to the deck follows from sin φ = (z_pivot − z_tow)/L; the pin angle
+// relative to the fuselage is φ + θ.
+void placeEngagement(const LaunchModel& m, State& s, const Transform& X_GB, double theta) {
+    const double L = m.spec.launch_bar.length;
+    const Vec3 pivot = X_GB * m.pivot_P;
+    const double sin_phi = (pivot[2] - m.options.tow_height) / L;
+    if (std::abs(sin_phi) > 1.0)
+        throw InputError(m.spec.source, 0, fmt::format(
+            "<launch_bar> attribute 'angle': {:.2f} deg cannot be assembled: the bar ({} m) does not reach "
+            "the shuttle {:.3f} m below its pivot", m.spec.launch_bar.angle * 180 / Pi, L,
+            pivot[2] - m.options.tow_height));
+    const double phi = std::asin(sin_phi);
+    m.launch_bar.setOneQ(s, 0, phi + theta);
+    m.shuttle.setOneQ(s, 0, pivot[0] + L * std::cos(phi));
 }
 
-// Dynamic relaxation: heavily damped motion until the aircraft is at rest.
-void relax(const LaunchModel& m, State& s, double duration) {
-    m.relax->setEnabled(s, true);
-    s.setTime(-duration);
-    RungeKuttaMersonIntegrator integ(m.system);
-    integ.setAccuracy(1e-5);
-    integ.setConstraintTolerance(1e-9);
-    integ.setMaximumStepSize(5e-3);
-    integ.initialize(s);
-    // stepTo() also returns at the start of a continuous interval; go on to t = 0.
-    while (integ.getTime() < 0.0) integ.stepTo(0.0);
-    s = integ.getState();
-    s.updU() = 0;
-    m.relax->setEnabled(s, false);
-    s.setTime(0.0);
-}
+// Static equilibrium by Newton's method on the planar coordinates.
+//
+// Unknowns: fuselage pitch, x (unless held) and height; each piston's
+// stroke. The launch bar and the shuttle follow from the engagement
+// (placeEngagement), so the constraint holds exactly at every evaluation.
+// Equations: zero accelerations of the fuselage and the pistons at rest
+// (u = 0); the bar's and the shuttle's accelerations vanish with them (the
+// constraint ties them to the rest). Wheel spin and the lateral degrees of
+// freedom carry no load at rest and stay put. The Jacobian is by central
+// differences; steps are limited and backtracked on the residual weighted to
+// a fraction of the weight (the contacts and stops are piecewise smooth).
+class StaticSolve {
+public:
+    StaticSolve(const LaunchModel& m, bool hold_x) : m_(m), hold_x_(hold_x) {
+        n_ = (hold_x ? 2 : 3) + static_cast<int>(m.pistons.size());
+        const double W = m.spec.aircraft.mass * m.spec.deck.gravity;
+        w_.resize(n_);
+        int k = 0;
+        w_[k++] = m.spec.aircraft.Iyy / W;  // pitch: rad/s² → N·m per (W · 1 m)
+        if (!hold_x) w_[k++] = m.spec.aircraft.mass / W;
+        w_[k++] = m.spec.aircraft.mass / W;
+        for (const GearSpec& g : m.spec.gears) w_[k++] = g.unsprung_mass / W;
+    }
+
+    // Solve from the pose in s; s ends at rest in equilibrium.
+    void solve(State& s) const {
+        s.updU() = 0;
+        s.updZ() = 0;
+        Eigen::VectorXd x = unknowns(s), F = residual(s, x);
+        double merit = w_.cwiseProduct(F).norm();
+        Eigen::MatrixXd J(n_, n_);
+        for (int it = 0; it < kMaxNewton && merit >= kMeritTolerance; ++it) {
+            for (int j = 0; j < n_; ++j) {
+                Eigen::VectorXd xp = x, xm = x;
+                xp[j] += kStep;
+                xm[j] -= kStep;
+                J.col(j) = (residual(s, xp) - residual(s, xm)) / (2 * kStep);
+            }
+            Eigen::VectorXd dx = J.partialPivLu().solve(-F);
+            if (!dx.allFinite()) break;
+            const double big = dx.cwiseAbs().maxCoeff();
+            if (big > kMaxMove) dx *= kMaxMove / big;
+            double lambda = 1.0;
+            Eigen::VectorXd xt, Ft;
+            double mt = merit;
+            for (int ls = 0; ls < 40; ++ls, lambda *= 0.5) {
+                xt = x + lambda * dx;
+                Ft = residual(s, xt);
+                mt = w_.cwiseProduct(Ft).norm();
+                if (mt < merit) break;
+            }
+            if (!(mt < merit)) break;  // no descent: stalled
+            x = xt;
+            F = Ft;
+            merit = mt;
+        }
+        residual(s, x);
+        if (merit >= kMeritTolerance)
+            throw std::runtime_error(fmt::format(
+                "hook-up: the static equilibrium did not converge (residual {:.3g} of the weight)", merit));
+    }
+
+private:
+    static constexpr int kMaxNewton = 60;
+    static constexpr double kStep = 1e-7;             // m or rad
+    static constexpr double kMaxMove = 0.05;          // m or rad per Newton step
+    static constexpr double kMeritTolerance = 1e-10;  // of the weight
+
+    Eigen::VectorXd unknowns(const State& s) const {
+        m_.system.realize(s, Stage::Position);
+        const Transform& X = m_.fuselage.getBodyTransform(s);
+        Eigen::VectorXd x(n_);
+        int k = 0;
+        x[k++] = pitchAngle(X.R());
+        if (!hold_x_) x[k++] = X.p()[0];
+        else x0_ = X.p()[0];
+        x[k++] = X.p()[2];
+        for (const auto& p : m_.pistons) x[k++] = p.getOneQ(s, 0);
+        return x;
+    }
+
+    Eigen::VectorXd residual(State& s, const Eigen::VectorXd& x) const {
+        int k = 0;
+        const double theta = x[k++];
+        const double px = hold_x_ ? x0_ : x[k++];
+        const double pz = x[k++];
+        const Transform X_GB(Rotation(-theta, YAxis), Vec3(px, 0, pz));
+        m_.fuselage.setQToFitTransform(s, X_GB);
+        for (const auto& p : m_.pistons) p.setOneQ(s, 0, x[k++]);
+        placeEngagement(m_, s, X_GB, theta);
+        m_.system.realize(s, Stage::Acceleration);
+        const Vector& udot = s.getUDot();
+        const int u0 = m_.fuselage.getFirstUIndex(s);
+        Eigen::VectorXd F(n_);
+        k = 0;
+        F[k++] = udot[u0 + 1];                // pitch (about y)
+        if (!hold_x_) F[k++] = udot[u0 + 3];  // along the deck
+        F[k++] = udot[u0 + 5];                // vertical
+        for (const auto& p : m_.pistons) F[k++] = udot[p.getFirstUIndex(s)];
+        return F;
+    }
+
+    const LaunchModel& m_;
+    bool hold_x_;
+    int n_ = 0;
+    Eigen::VectorXd w_;
+    mutable double x0_ = 0;
+};
 
 }  // namespace
 
 Hookup solveHookup(const ModelSpec& spec) {
     const auto& lb = spec.launch_bar;
     const double L = lb.length;
-    const Transform X_GB0 = guessPose(spec);
-    const double theta0 = pitchAngle(X_GB0.R());
+    const Guess guess = guessPose(spec);
+    const Transform& X_GB0 = guess.pose;
     const Vec3 pivot0 = X_GB0 * (axleExtended(spec.gears[0]) + Vec3(lb.pivot_x, 0, lb.pivot_z));  // on the cylinder
+    // The bar reaching below the deck from its pivot cannot be hooked up.
+    auto checkTowHeight = [&](double tow, double pivot_z) {
+        if (tow >= 0.0) return;
+        throw InputError(spec.source, 0, fmt::format(
+            "<launch_bar> attribute 'angle': {:.2f} deg cannot be assembled: the bar would reach "
+            "{:.3f} m below the deck from its pivot {:.3f} m above it (allowed up to {:.2f} deg)",
+            lb.angle * 180 / Pi, -tow, pivot_z, std::asin(std::min(1.0, pivot_z / L)) * 180 / Pi));
+    };
 
     // Phase A: the aircraft on its gear, engine idle, no tension, no holdback.
     BuildOptions opt;
     opt.tow_height = pivot0[2] - L * std::sin(lb.angle);
-    opt.thrust = false;
-    opt.take_tension = false;
+    checkTowHeight(opt.tow_height, pivot0[2]);
+    opt.load_factor = 0.0;
     auto a = std::make_unique<LaunchModel>(spec, opt);
     State s = a->system.getDefaultState();
     a->fuselage.setQToFitTransform(s, X_GB0);
-    a->launch_bar.setOneQ(s, 0, lb.angle + theta0);
-    a->shuttle.setOneQ(s, 0, pivot0[0] + L * std::cos(lb.angle));
+    for (std::size_t i = 0; i < spec.gears.size(); ++i)
+        a->pistons[i].setOneQ(s, 0, guess.strokes[i]);
     HoldbackGeometry detached;
     detached.attached = false;
     a->holdback->setGeometry(s, detached);
-    assembleEngagement(*a, s);
-    relax(*a, s, spec.simulation.settle_time);
+    StaticSolve(*a, true).solve(s);
 
     // Hook the holdback up: anchor on the deck, aft of the fitting, unloaded.
     a->system.realize(s, Stage::Position);
@@ -95,25 +239,43 @@ Hookup solveHookup(const ModelSpec& spec) {
     hg.rest_length = Lh;
 
     // Phase B: full thrust and take-tension; adjust the shuttle's engagement
-    // height until the tensioned bar sits at its specified angle.
+    // height until the tensioned bar sits at its specified angle. The first
+    // solve applies the load in steps (continuation), each from the last.
     Hookup h;
     std::unique_ptr<LaunchModel> prev = std::move(a);
     double tow_prev = 0, phi_prev = 0;
-    opt.thrust = true;
-    opt.take_tension = true;
-    for (int it = 0; it < kMaxIterations; ++it) {
+    auto solveLoaded = [&](double factor, bool prestretch) {
+        opt.load_factor = factor;
         auto b = std::make_unique<LaunchModel>(spec, opt);
         State sb = transferState(*b, *prev, s);
         sb.updU() = 0;
         b->holdback->setGeometry(sb, hg);
-        assembleEngagement(*b, sb);
-        relax(*b, sb, it == 0 ? spec.simulation.settle_time : 0.5 * spec.simulation.settle_time);
+        if (prestretch) {
+            // Start with the holdback taut (its unloaded length is a kink):
+            // the aircraft moved forward by the elongation under the pull
+            // the holdback will hold.
+            const double pull = factor * (spec.catapult.profile.take_tension + spec.aircraft.engine.static_thrust);
+            const double cos_h = std::sqrt(Lh * Lh - fit[2] * fit[2]) / Lh;
+            const ReleaseElement& el = b->holdback->element();
+            const double d = solveMonotonic([&](double e) { return el.evaluate(e, 0.0, {}).force; },
+                                            pull / cos_h, 0.0, el.fractureElongation());
+            b->system.realize(sb, Stage::Position);
+            const Transform X = b->fuselage.getBodyTransform(sb);
+            b->fuselage.setQToFitTransform(sb, Transform(X.R(), X.p() + Vec3(d / cos_h, 0, 0)));
+        }
+        StaticSolve(*b, false).solve(sb);
+        s = sb;
+        prev = std::move(b);
+    };
+    for (int step = 1; step < kLoadSteps; ++step) solveLoaded(double(step) / kLoadSteps, step == 1);
+    for (int it = 0; it < kMaxIterations; ++it) {
+        solveLoaded(1.0, kLoadSteps == 1 && it == 0);
+        LaunchModel* b = prev.get();
+        State& sb = s;
         b->system.realize(sb, Stage::Position);
         const double phi = b->launchBarAngle(sb);
         const double pivot_z = b->launch_bar.getBodyOriginLocation(sb)[2];
         h.iterations = it + 1;
-        s = sb;
-        prev = std::move(b);
         if (std::abs(phi - lb.angle) < kAngleTolerance) {
             h.model = std::move(prev);
             break;
@@ -127,10 +289,7 @@ Hookup solveHookup(const ModelSpec& spec) {
         tow_prev = opt.tow_height;
         phi_prev = phi;
         opt.tow_height = next;
-        if (opt.tow_height < 0.0) throw InputError(spec.source, 0, fmt::format("<launch_bar> attribute 'angle': {:.2f} deg cannot be assembled: the bar would reach "
-            "{:.3f} m below the deck from its pivot {:.3f} m above it (allowed up to {:.2f} deg)",
-            lb.angle * 180 / Pi, -opt.tow_height, pivot_z,
-            std::asin(std::min(1.0, pivot_z / L)) * 180 / Pi));
+        checkTowHeight(opt.tow_height, pivot_z);
     }
     if (!h.model) throw std::runtime_error(fmt::format(
         "hook-up: the launch bar angle did not converge in {} iterations", kMaxIterations));

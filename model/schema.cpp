@@ -600,7 +600,6 @@ const Binding<SimulationSpec>& binding<SimulationSpec>() {
             .real("accuracy", &S::accuracy, "", gt(0), le(0.1), "integrator relative accuracy")
             .real("max_step", &S::max_step, "ms", gt(0), le(1000), "largest integrator step")
             .choice("fidelity", {"reduced", "full"}, "reduced", "reduced: analytic tyres, lumped release element; full: FE")
-            .real("settle_time", &S::settle_time, "s", ge(0), le(100), "pseudo-time of the static pre-solve")
             .build();
     return b;
 }

@@ -77,7 +77,6 @@ struct SimulationSpec {
     double accuracy = 1e-5;           ///< integrator relative accuracy
     double max_step = 2e-3;           ///< s
     Fidelity fidelity = Fidelity::Reduced;
-    double settle_time = 3.0;         ///< pseudo-time for the static pre-solve, s
 };
 
 struct ModelSpec {

@@ -1,6 +1,7 @@
 add_library(study STATIC
   launch.cpp
   outputs.cpp
+  stepper.cpp
 )
 target_link_libraries(study PUBLIC model nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 

@@ -12,6 +12,7 @@
 
 #include "model/builder.h"
 #include "model/errors.h"
+#include "study/stepper.h"
 
 namespace catapult {
 
@@ -158,6 +159,19 @@ EnergyBooks energyBooks(const LaunchModel& m, const State& s, double event_loss)
     return e;
 }
 
+// Largest values over the run.
+struct Peaks {
+    double nlg_force = 0, mlg_force = 0, nlg_stroke = 0, mlg_stroke = 0, holdback_force = 0;
+    void add(const LaunchModel& m, const State& s) {
+        const GearReport n = m.gears[0]->report(s), l = m.gears[1]->report(s), r = m.gears[2]->report(s);
+        nlg_force = std::max(nlg_force, n.normal);
+        mlg_force = std::max(mlg_force, l.normal + r.normal);
+        nlg_stroke = std::max(nlg_stroke, n.stroke);
+        mlg_stroke = std::max(mlg_stroke, 0.5 * (l.stroke + r.stroke));
+        holdback_force = std::max(holdback_force, m.holdback->report(s).element.force);
+    }
+};
+
 // The component a mobilized body belongs to, for messages.
 std::string componentName(const LaunchModel& m, MobilizedBodyIndex i) {
     if (i == m.fuselage.getMobilizedBodyIndex()) return "fuselage";
@@ -205,6 +219,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
                          "this build does not have yet; allowed: reduced");
 
     Hookup hook = solveHookup(spec);
+    const double hookup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     EventLog log;
     log.gear_liftoff.resize(spec.gears.size());
     const double x0 = hook.model->fuselage.getBodyOriginLocation(hook.state)[0];
@@ -223,8 +238,9 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     integ.setAccuracy(spec.simulation.accuracy);
     integ.setConstraintTolerance(1e-8);
     integ.setMaximumStepSize(spec.simulation.max_step);
-    TimeStepper ts(m.system, integ);
-    ts.initialize(s);
+    integ.setAllowInterpolation(true);
+    integ.setProjectInterpolatedStates(false);
+    integ.initialize(s);
 
     LaunchResult res;
     res.fidelity = "reduced";
@@ -233,9 +249,8 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     const int n_out = static_cast<int>(std::floor(spec.simulation.t_end / dt + 1e-9));
     res.series.rows.reserve(n_out + 1);
 
-    m.system.realize(ts.getState(), Stage::Acceleration);
-    const double balance0 = energyBooks(m, ts.getState(), 0).balance();
-    double max_release_force = 0;
+    m.system.realize(integ.getState(), Stage::Acceleration);
+    const double balance0 = energyBooks(m, integ.getState(), 0).balance();
     const bool tty = options.progress && isatty(fileno(stderr));
 
     auto record = [&](const State& st) {
@@ -248,7 +263,6 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         const HoldbackReport h = m.holdback->report(st);
         const CatapultReport c = m.catapult->report(st);
         const AirframeReport af = m.airframe->report(st);
-        max_release_force = std::max(max_release_force, h.element.force);
         const double e_bal = energyBooks(m, st, log.event_energy_loss).balance() - balance0;
         res.series.rows.push_back({
             st.getTime(), X.p()[0] - x0, X.p()[2], v[0], v[2], a[0], pitchAngle(X.R()) * kDeg,
@@ -264,7 +278,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         if (!bad.empty())
             throw RunError(fmt::format("{}: the state became NaN at t = {:.4f} s (divergence)",
                                        bad, st.getTime()));
-        m.system.realize(st, Stage::Position);
+        m.system.realize(st, Stage::Velocity);
         if (m.engaged(st)) {
             const double err = m.engagement.getPositionErrors(st).norm();
             if (err > 1e-4)
@@ -276,25 +290,34 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
             throw RunError(fmt::format("fuselage: diverged (height {:.3g} m) at t = {:.4f} s", h, st.getTime()));
     };
 
-    record(ts.getState());
-    try {
-        for (int k = 1; k <= n_out; ++k) {
-            ts.stepTo(k * dt);
-            check(ts.getState());
-            record(ts.getState());
-            if (tty && k % 100 == 0) {
-                const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-                std::fprintf(stderr, "\r  t = %.2f / %.2f s   wall %.1f s   ", k * dt, spec.simulation.t_end, wall);
-            }
+    Peaks peaks;
+    record(integ.getState());
+    peaks.add(m, integ.getState());
+    // Peaks are taken at every accepted step as well as at every report, so
+    // they do not depend on the output interval.
+    StepperHooks hooks;
+    int k_report = 0;
+    hooks.report = [&](const State& st) {
+        check(st);
+        record(st);
+        peaks.add(m, st);
+        if (tty && ++k_report % 100 == 0) {
+            const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+            std::fprintf(stderr, "\r  t = %.2f / %.2f s   wall %.1f s   ", st.getTime(), spec.simulation.t_end, wall);
         }
+    };
+    hooks.step = [&](const State& st) { peaks.add(m, st); };
+    hooks.sync = [&](const State& adv, State& rep) { m.holdback->setHistory(rep, m.holdback->history(adv)); };
+    try {
+        runWithDenseOutput(m.system, integ, spec.simulation.t_end, dt, hooks);
     } catch (const RunError&) {
         throw;
     } catch (const std::exception& e) {
-        throw RunError(fmt::format("integrator: {} at t = {:.4f} s", e.what(), ts.getState().getTime()));
+        throw RunError(fmt::format("integrator: {} at t = {:.4f} s", e.what(), integ.getAdvancedState().getTime()));
     }
     if (tty) std::fprintf(stderr, "\n");
 
-    const State& sf = ts.getState();
+    const State& sf = integ.getState();
     m.system.realize(sf, Stage::Acceleration);
     const EnergyBooks eb = energyBooks(m, sf, log.event_energy_loss);
 
@@ -302,10 +325,6 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     auto& S = res.summary;
     const TimeSeries& ser = res.series;
     const auto t = ser.column("t_s");
-    auto maxOf = [&](const std::string& c) {
-        const auto v = ser.column(c);
-        return *std::max_element(v.begin(), v.end());
-    };
     S["release_time_s"] = log.release;
     S["stroke_end_time_s"] = log.stroke_end;
     S["separation_time_s"] = log.separation;
@@ -313,10 +332,10 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     S["nlg_liftoff_time_s"] = log.gear_liftoff[0];
     S["end_speed_mps"] = log.separation ? std::optional<double>(log.end_speed) : std::nullopt;
     S["stroke_length_m"] = log.separation ? std::optional<double>(log.stroke_length) : std::nullopt;
-    S["max_nlg_force_N"] = maxOf("nlg_force_N");
-    S["max_mlg_force_N"] = maxOf("mlg_force_N");
-    S["max_nlg_stroke_m"] = maxOf("nlg_stroke_m");
-    S["max_mlg_stroke_m"] = maxOf("mlg_stroke_m");
+    S["max_nlg_force_N"] = peaks.nlg_force;
+    S["max_mlg_force_N"] = peaks.mlg_force;
+    S["max_nlg_stroke_m"] = peaks.nlg_stroke;
+    S["max_mlg_stroke_m"] = peaks.mlg_stroke;
     {
         const auto p = ser.column("pitch_deg");
         double mn = std::numeric_limits<double>::infinity();
@@ -334,7 +353,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
             S["max_pitch_rate_dps_after_stroke_end"] = std::nullopt;
         }
     }
-    S["release_load_N"] = max_release_force;
+    S["release_load_N"] = peaks.holdback_force;
     S["release_element_fracture_load_N"] = m.holdback->element().fractureForce();
     S["hold_force_N"] = m.catapult->profile().hold_force;
     S["tow_height_m"] = hook.tow_height;
@@ -348,6 +367,8 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     S["dissipated_J"] = eb.dissipated;
     S["energy_residual"] = std::abs(eb.balance() - balance0) / std::max(eb.w_motor, 1.0);
     S["simulated_time_s"] = sf.getTime();
+    S["hookup_wall_time_s"] = hookup_wall;
+    S["hookup_iterations"] = hook.iterations;
     S["steps"] = integ.getNumStepsTaken();
     S["realizations"] = integ.getNumRealizations();
     S["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

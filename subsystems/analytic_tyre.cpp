@@ -9,7 +9,7 @@ namespace catapult {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kOmega0 = 0.1;  // rad/s, regularises the rolling moment at rest
+constexpr double kRollingSpeed0 = 0.3;  // m/s, regularises the rolling moment at rest
 
 double tableLoad(const std::vector<double>& d, const std::vector<double>& F, double x) {
     if (x <= d.back()) return interpolate(d, F, x);
@@ -72,8 +72,12 @@ TyreContact AnalyticTyre::contact(double h, double h_dot, double vx, double vy, 
     c.normal = std::max(0.0, c.normal_elastic + p_.damping * (-h_dot));
     c.fx = -brush(p_.friction, c.normal, p_.slip_stiffness, kappa);
     c.fy = -brush(p_.friction, c.normal, p_.cornering_stiffness, alpha);
+    // Regularised at a rolling speed of 0.3 m/s: a sharper sign function
+    // would make the resting wheel a stiff mode (the slope f_rr·N·R_e/ω₀
+    // over the spin inertia) and hold the step at a fraction of a millisecond.
+    const double omega0 = kRollingSpeed0 / c.rolling_radius;
     const double rolling = -p_.rolling_resistance * c.normal * c.rolling_radius * omega /
-                           std::sqrt(omega * omega + kOmega0 * kOmega0);
+                           std::sqrt(omega * omega + omega0 * omega0);
     c.spin_torque = -c.fx * c.rolling_radius + rolling;
     return c;
 }

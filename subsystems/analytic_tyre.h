@@ -14,7 +14,7 @@
 ///   lateral: σ·dα/dt = v_y − |v_x|·α,  F_y = −μ·N·(2/π)·atan(π·C_α·α/(2μ)).
 ///   airborne (δ ≤ 0): no forces; κ and α relax to zero at (|v_x| + 1 m/s)/σ.
 ///   rolling: resistance moment −f_rr·N·R_e·ω/√(ω² + ω₀²) on the wheel
-///            (ω₀ = 0.1 rad/s), which the tyre turns into a drag f_rr·N.
+///            (ω₀·R_e = 0.3 m/s), which the tyre turns into a drag f_rr·N.
 ///   spin:    moment on the wheel about its axle, positive spinning forward:
 ///            −F_x·R_e + rolling moment.
 /// Forces are on the tyre at the contact point, in deck axes. SI units.

@@ -55,7 +55,7 @@ struct OleoStrutParams {
     double friction_velocity = 0.01;  ///< m/s over which friction reaches full value
     // End stops: stiff penalty springs with damping past s < 0 and s > stroke.
     double stop_stiffness = 5.0e7;    ///< N/m
-    double stop_damping = 2.0e5;      ///< N·s/m
+    double stop_damping = 1.0e5;      ///< N·s/m (about half critical for 100–200 kg on the stop)
 };
 
 /// The forces making up the strut load at one instant, and its power split.

@@ -17,7 +17,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 // AnalyticTyreParams defaults restated.
 constexpr double R = 0.279, K = 2.5e6, DS = 0.05, C_DAMP = 3.0e3, FRR = 0.02, MU = 0.8;
-constexpr double C_SLIP = 10.0, C_ALPHA = 8.0, SIGMA = 0.3, OMEGA0 = 0.1;
+constexpr double C_SLIP = 10.0, C_ALPHA = 8.0, SIGMA = 0.3, V_ROLL0 = 0.3;
 
 // Closed forms of a few products and one atan: 1e-9 relative covers any
 // operation order.
@@ -162,7 +162,8 @@ TEST(AnalyticTyre, SpinTorqueIsFrictionMomentPlusRollingResistance) {
         const double kappa = 0.01;
         const TyreContact c = tyre.contact(h, 0.0, 20.0, 0.0, omega, kappa, 0.0);
         const double fx = Fx(N, kappa);
-        const double Mroll = -FRR * N * Re * omega / std::sqrt(omega * omega + OMEGA0 * OMEGA0);
+        const double w0 = V_ROLL0 / Re;  // the regularisation's rolling speed, 0.3 m/s
+        const double Mroll = -FRR * N * Re * omega / std::sqrt(omega * omega + w0 * w0);
         const double T = -fx * Re + Mroll;
         EXPECT_NEAR(c.fx, fx, tol(fx)) << "ω = " << omega;
         EXPECT_NEAR(c.spin_torque, T, tol(std::abs(fx * Re) + std::abs(Mroll))) << "ω = " << omega;
@@ -171,7 +172,7 @@ TEST(AnalyticTyre, SpinTorqueIsFrictionMomentPlusRollingResistance) {
     const TyreContact f = tyre.contact(h, 0.0, 20.0, 0.0, 20.0 / Re, 0.0, 0.0);
     EXPECT_LT(f.spin_torque, 0.0);
     const double w = 20.0 / Re;
-    const double Mr = -FRR * N * Re * w / std::sqrt(w * w + OMEGA0 * OMEGA0);
+    const double Mr = -FRR * N * Re * w / std::sqrt(w * w + (V_ROLL0 / Re) * (V_ROLL0 / Re));
     EXPECT_NEAR(f.spin_torque, Mr, tol(Mr));
 }
 

@@ -66,7 +66,6 @@ TEST(ModelEditor, GetOfAnAbsentAttributeGivesItsDefault) {
     EXPECT_EQ(doc.get("deck@gravity"), "9.80665 m/s^2");
     EXPECT_EQ(doc.get("gear[nose]/oleo@p_atm"), "101.325 kPa");
     EXPECT_EQ(doc.get("catapult/profile@hold_force"), "0 kN");
-    EXPECT_EQ(doc.get("simulation@settle_time"), "3 s");
 }
 
 TEST(ModelEditor, ReleaseElementDefaultsFollowTheMaterial) {
@@ -140,7 +139,7 @@ TEST(ModelEditor, SetOfAnAbsentAttributeAddsItAtTheEndOfTheStartTag) {
 
     // A start tag over several lines: the attribute goes after the last one.
     doc.set("gear[nose]/oleo@p_atm", "100 kPa");
-    EXPECT_NE(doc.text().find("friction_coefficient=\"0.10\" p_atm=\"100 kPa\"/>"), std::string::npos);
+    EXPECT_NE(doc.text().find("stop_damping=\"65 kN*s/m\" p_atm=\"100 kPa\"/>"), std::string::npos);
     EXPECT_DOUBLE_EQ(readModel(doc).gear("nose").oleo.p_atm, 1e5);
     EXPECT_DOUBLE_EQ(readModel(doc).gear("main_left").oleo.p_atm, 101325.0);
 }

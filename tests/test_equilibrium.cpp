@@ -55,8 +55,10 @@ TEST(Hookup, GearLoadsCarryWeightPlusLaunchBarHoldbackAndThrustPull) {
     EXPECT_NEAR(b.gear_loads, expected, 1e-3 * expected);
     EXPECT_GT(b.bar_down, 0.0) << "take-tension pulls the nose down through the bar";
     EXPECT_GT(b.holdback_down, 0.0) << "the holdback falls aft to the deck";
-    // At rest: residual accelerations of a relaxed solve, far below the launch's 30 m/s².
-    EXPECT_LT(b.max_udot, 1e-2);
+    // At rest: Newton's method leaves accelerations of about 1e-9 of g on
+    // every mobility (wheels, bar and shuttle included, which it does not
+    // iterate on directly).
+    EXPECT_LT(b.max_udot, 1e-6);
     EXPECT_LT(b.position_error, 1e-8);
 }
 

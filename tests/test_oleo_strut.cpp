@@ -303,16 +303,16 @@ TEST(OleoStrut, EndStopsAreZeroInsideTheStroke) {
 }
 
 TEST(OleoStrut, BottomOutStopPushesOutAndNeverPulls) {
-    const OleoStrut strut(mainStrut());  // stroke 0.40 m, k 5e7 N/m, c 2e5 N·s/m
+    const OleoStrut strut(mainStrut());  // stroke 0.40 m, k 5e7 N/m, c 1e5 N·s/m
     const double pen = 1.0e-3;
     const double s = 0.40 + pen;
     // Static: k·pen = 5e4 N, positive (pushes the piston out).
     EXPECT_NEAR(strut.forces(s, 0.0, 0.0).stop, 5.0e7 * pen, tol(5.0e4));
     // Still compressing: elastic + damping, k·pen + c·ṡ.
     const OleoStrutForces f = strut.forces(s, 0.1, 0.0);
-    EXPECT_NEAR(f.stop, 5.0e7 * pen + 2.0e5 * 0.1, tol(7.0e4));
-    EXPECT_NEAR(f.stop_damping, 2.0e5 * 0.1, tol(2.0e4));
-    // Leaving the stop fast: k·pen + c·ṡ = 5e4 − 2e5 < 0 would pull; it must not.
+    EXPECT_NEAR(f.stop, 5.0e7 * pen + 1.0e5 * 0.1, tol(6.0e4));
+    EXPECT_NEAR(f.stop_damping, 1.0e5 * 0.1, tol(1.0e4));
+    // Leaving the stop fast: k·pen + c·ṡ = 5e4 − 1e5 < 0 would pull; it must not.
     const double leaving = strut.forces(s, -1.0, 0.0).stop;
     EXPECT_GE(leaving, 0.0);
     EXPECT_EQ(leaving, 0.0);
@@ -328,8 +328,8 @@ TEST(OleoStrut, TopOutStopPushesInAndNeverPulls) {
     EXPECT_NEAR(strut.forces(s, 0.0, 0.0).stop, -5.0e7 * pen, tol(5.0e4));
     // Still extending (ṡ < 0): −(k·pen + c·|ṡ|).
     const OleoStrutForces f = strut.forces(s, -0.1, 0.0);
-    EXPECT_NEAR(f.stop, -(5.0e7 * pen + 2.0e5 * 0.1), tol(7.0e4));
-    EXPECT_NEAR(f.stop_damping, -2.0e5 * 0.1, tol(2.0e4));
+    EXPECT_NEAR(f.stop, -(5.0e7 * pen + 1.0e5 * 0.1), tol(6.0e4));
+    EXPECT_NEAR(f.stop_damping, -1.0e5 * 0.1, tol(1.0e4));
     // Leaving the stop fast (compressing at 1 m/s): would pull outward; it must not.
     const double leaving = strut.forces(s, 1.0, 0.0).stop;
     EXPECT_LE(leaving, 0.0);

@@ -196,7 +196,7 @@ TEST(ReadModel, DefaultModelMatchesTheReferenceSheet) {
     EXPECT_DOUBLE_EQ(m.simulation.t_end, 5.0);
     EXPECT_DOUBLE_EQ(m.simulation.output_interval, 1e-3);
     EXPECT_DOUBLE_EQ(m.simulation.accuracy, 1e-5);
-    EXPECT_DOUBLE_EQ(m.simulation.max_step, 2e-3);
+    EXPECT_DOUBLE_EQ(m.simulation.max_step, 5e-3);
     EXPECT_EQ(m.simulation.fidelity, Fidelity::Reduced);
 }
 

@@ -48,13 +48,15 @@
           orifice_area="3.0e-4 m^2" Cd_compression="0.8" Cd_extension="0.8"
           return_hydraulic_area="0.004 m^2" return_area_compression="0 m^2" return_area_extension="1.2e-4 m^2"
           Cd_return_compression="0.7" Cd_return_extension="0.7"
-          friction_coefficient="0.10"/>
+          friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="65 kN*s/m"/>
     <tyre outer_radius="0.279 m" rim_radius="0.127 m" section_width="0.168 m" pressure="2.4 MPa"
           stiffness="2.5 MN/m" stiffening_deflection="0.05 m" damping="3 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.45 kg*m^2"/>
   </gear>
 
-  <!-- Main gear: single-stage oleo (Currey's 4:1 and 3:1 ratios), 30x11.5-14.5 tyres. -->
+  <!-- Main gear: single-stage oleo (Currey's 4:1 and 3:1 ratios), 30x11.5-14.5 tyres.
+       End stops (both gears): a stiff buffer, 0.2 mm under the gas preload, damped at about half
+       the critical damping of the piston and wheels on it. -->
   <gear name="main_left" x="-0.825 m" y="1.60 m" z="-0.30 m" length="1.272 m" rake="0 deg"
         unsprung_mass="120 kg" wheels="1">
     <oleo piston_area="0.0143 m^2" stroke="0.40 m" p0="1.46 MPa" V0="6.25 L" gamma="1.1"
@@ -62,7 +64,7 @@
           orifice_area="4.0e-4 m^2" Cd_compression="0.8" Cd_extension="0.8"
           return_hydraulic_area="0.005 m^2" return_area_compression="0 m^2" return_area_extension="2.0e-4 m^2"
           Cd_return_compression="0.7" Cd_return_extension="0.7"
-          friction_coefficient="0.10"/>
+          friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.2 kg*m^2"/>
@@ -74,7 +76,7 @@
           orifice_area="4.0e-4 m^2" Cd_compression="0.8" Cd_extension="0.8"
           return_hydraulic_area="0.005 m^2" return_area_compression="0 m^2" return_area_extension="2.0e-4 m^2"
           Cd_return_compression="0.7" Cd_return_extension="0.7"
-          friction_coefficient="0.10"/>
+          friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.2 kg*m^2"/>
@@ -102,5 +104,5 @@
 
   <deck wind_over_deck="0 kn" bow_x="110 m" bow_radius="2 m"/>
 
-  <simulation t_end="5.0 s" output_interval="1 ms" accuracy="1e-5" max_step="2 ms" fidelity="reduced"/>
+  <simulation t_end="5.0 s" output_interval="1 ms" accuracy="1e-5" max_step="5 ms" fidelity="reduced"/>
 </catapult_model>
