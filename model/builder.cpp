@@ -66,7 +66,42 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
     Inertia I_cg(Vec3(ac.Ixx, ac.Iyy, ac.Izz), Vec3(0, -ac.Ixz, 0));
     Body::Rigid fus_body(MassProperties(fuselage_mass, com_fus,
                                         I_cg.shiftFromMassCenter(com_fus, fuselage_mass)));
-    fuselage = MobilizedBody::Free(matter.Ground(), Transform(), fus_body, Transform());
+
+    // The tree hangs from the shuttle while the bar is engaged, so that the
+    // engagement is a locked mobilizer (prescribed motion, solved within the
+    // tree) instead of a loop-closing constraint, which would double the cost
+    // of every evaluation:
+    //   deck ─ shuttle (Slider along X at the tow height)
+    //        ─ bar tip (Translation in the shuttle, locked while engaged)
+    //        ─ launch bar (Ball about its tip)
+    //        ─ fuselage (Pin about the bar's pivot on the nose strut cylinder)
+    //        ─ pistons ─ wheels.
+    // Unlocking the tip at the end of the stroke sets the aircraft free; the
+    // bar's uplock then holds the pivot pin, and the tip translation and the
+    // Ball carry the aircraft's six degrees of freedom.
+    const auto& lb = spec.launch_bar;
+    Body::Rigid shuttle_body(MassProperties(spec.catapult.shuttle_mass, Vec3(0), Inertia(1.0)));
+    shuttle = MobilizedBody::Slider(matter.Ground(), Transform(Vec3(0, 0, o.tow_height)),
+                                    shuttle_body, Transform());
+    bar_tip = MobilizedBody::Translation(shuttle, Transform(), Body::Massless(), Transform());
+    bar_tip.lockByDefault(Motion::Position);
+    const double L = lb.length, mb = lb.mass;
+    Inertia I_bar = Inertia(Vec3(1e-3 * mb, mb * L * L / 12, mb * L * L / 12))
+                        .shiftFromMassCenter(Vec3(L / 2, 0, 0), mb);
+    // Bar frame: origin at the pivot, x toward the tip, z along the pivot
+    // axis (the fuselage's y).
+    launch_bar = MobilizedBody::Ball(bar_tip, Transform(),
+                                     Body::Rigid(MassProperties(mb, Vec3(L / 2, 0, 0), I_bar)),
+                                     Transform(Vec3(L, 0, 0)));
+    // The bar and the holdback fitting are mounted on the nose strut's
+    // cylinder (fixed to the fuselage), so that their pull on the nose goes
+    // through the oleo: the strut compresses under tension and extends when
+    // the bar lets go, as the seed paper's Figs. 7 and 12 show. (Mounted on
+    // the piston, their vertical pull would go straight into the tyres.)
+    const Vec3 nose_axle = axleExtended(spec.gears[0]);
+    pivot_P = nose_axle + Vec3(lb.pivot_x, 0, lb.pivot_z);
+    pivot = MobilizedBody::Pin(launch_bar, Transform(), fus_body, Transform(axleFrame(), pivot_P));
+    fuselage = pivot;
 
     // Gears.
     for (const GearSpec& g : spec.gears) {
@@ -85,26 +120,6 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
         }
         wheels.push_back(ws);
     }
-
-    // Shuttle on the track and the launch bar on the nose piston.
-    const auto& lb = spec.launch_bar;
-    Body::Rigid shuttle_body(MassProperties(spec.catapult.shuttle_mass, Vec3(0), Inertia(1.0)));
-    shuttle = MobilizedBody::Slider(matter.Ground(), Transform(Vec3(0, 0, o.tow_height)),
-                                    shuttle_body, Transform());
-    const double L = lb.length, mb = lb.mass;
-    Inertia I_bar = Inertia(Vec3(1e-3 * mb, mb * L * L / 12, mb * L * L / 12))
-                        .shiftFromMassCenter(Vec3(L / 2, 0, 0), mb);
-    // The bar and the holdback fitting are mounted on the nose strut's
-    // cylinder (fixed to the fuselage), so that their pull on the nose goes
-    // through the oleo: the strut compresses under tension and extends when
-    // the bar lets go, as the seed paper's Figs. 7 and 12 show. (Mounted on
-    // the piston, their vertical pull would go straight into the tyres.)
-    const Vec3 nose_axle = axleExtended(spec.gears[0]);
-    pivot_P = nose_axle + Vec3(lb.pivot_x, 0, lb.pivot_z);
-    launch_bar = MobilizedBody::Pin(fuselage, Transform(axleFrame(), pivot_P),
-                                    Body::Rigid(MassProperties(mb, Vec3(L / 2, 0, 0), I_bar)),
-                                    Transform());
-    engagement = Constraint::Ball(launch_bar, Vec3(L, 0, 0), shuttle, Vec3(0));
 
     // Force elements.
     const DeckSurface deck{spec.deck.bow_x, spec.deck.bow_radius};
@@ -151,18 +166,48 @@ State transferState(const LaunchModel& to, const LaunchModel& from, const State&
     return t;
 }
 
+void LaunchModel::setEngagedPose(State& s, const Transform& X_GB) const {
+    const double L = spec.launch_bar.length;
+    const double theta = pitchAngle(X_GB.R());
+    const Vec3 p = X_GB * pivot_P;
+    // sin φ = (z_pivot − z_tow)/L, φ the bar's angle below the deck plane.
+    const double sin_phi = (p[2] - options.tow_height) / L;
+    if (std::abs(sin_phi) > 1.0)
+        throw InputError(spec.source, 0, fmt::format(
+            "<launch_bar> attribute 'angle': {:.2f} deg cannot be assembled: the bar ({} m) does not reach "
+            "the shuttle {:.3f} m below its pivot", spec.launch_bar.angle * 180 / Pi, L,
+            p[2] - options.tow_height));
+    const double phi = std::asin(sin_phi);
+    shuttle.setOneQ(s, 0, p[0] + L * std::cos(phi));
+    bar_tip.setQToFitTranslation(s, Vec3(0));
+    // Bar axes: x from the pivot to the tip, z along the deck's y.
+    launch_bar.setQToFitRotation(s, Rotation(phi, YAxis) * Rotation(-Pi / 2, XAxis));
+    // The fuselage turns by −(φ + θ) about the pivot from the bar.
+    pivot.setOneQ(s, 0, -(phi + theta));
+}
+
 double LaunchModel::launchBarAngle(const State& s) const {
     const Vec3 p = launch_bar.getBodyOriginLocation(s);
     const Vec3 tip = launch_bar.findStationLocationInGround(s, Vec3(spec.launch_bar.length, 0, 0));
     return std::atan2(p[2] - tip[2], tip[0] - p[0]);
 }
 
+Vec3 LaunchModel::engagementForce(const State& s) const {
+    if (!engaged(s)) return Vec3(0);
+    // The lock's generalized forces along the shuttle's axes (the deck's).
+    // Simbody's tau is the force the prescribed motion needs *removed* from
+    // the applied forces (its multiplier convention), so the shuttle's push
+    // on the (massless) tip is −tau; the static balance test checks it.
+    const Vector tau = bar_tip.getTauAsVector(s);
+    return -Vec3(tau[0], tau[1], tau[2]);
+}
+
 double LaunchModel::launchBarForce(const State& s) const {
     if (!engaged(s)) return 0.0;
-    // Simbody's reaction on body 1 (the bar) at the tip, in the bar frame, is
-    // the constraint's force as applied; the shuttle pulling the tip forward
-    // along the bar's +x shows as a negative x here, so tension is −x.
-    return -engagement.getBallReactionForceOnBody1(s)[0];
+    // Tension pulls the tip away from the pivot.
+    const Vec3 p = launch_bar.getBodyOriginLocation(s);
+    const Vec3 tip = launch_bar.findStationLocationInGround(s, Vec3(spec.launch_bar.length, 0, 0));
+    return dot(engagementForce(s), (tip - p).normalize());
 }
 
 double LaunchModel::gravityEnergy(const State& s) const {

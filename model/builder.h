@@ -1,8 +1,9 @@
 #pragma once
 /// Turns a ModelSpec into the Simbody multibody system of architecture.md:
-///   fuselage (Free, on the deck) ─┬─ gear piston (Slider along the strut) ── wheel(s) (Pin)
-///                                 │    └ nose piston ── launch bar (Pin) ══ Ball ══ shuttle
-///   deck ── shuttle (Slider along X)                     holdback: piston fitting ─ deck anchor
+///   deck ── shuttle (Slider along X) ── bar tip (Translation, locked while
+///   engaged) ── launch bar (Ball about the tip) ── fuselage (Pin about the
+///   bar pivot) ── gear pistons (Slider along the strut) ── wheels (Pin);
+///   holdback: fitting on the nose strut cylinder ─ deck anchor (force element)
 /// and solves the tensioned hook-up: every constraint assembled, the launch
 /// bar at its specified angle, the aircraft in static equilibrium under full
 /// thrust, take-tension and the holdback, all before t = 0.
@@ -50,26 +51,34 @@ public:
     SimTK::GeneralForceSubsystem forces;
     SimTK::Force::Gravity gravity;
 
-    SimTK::MobilizedBody::Free fuselage;
+    SimTK::MobilizedBody::Slider shuttle;
+    SimTK::MobilizedBody::Translation bar_tip;  ///< the bar's shoe in the shuttle
+    SimTK::MobilizedBody::Ball launch_bar;      ///< body origin at the pivot, x to the tip
+    SimTK::MobilizedBody::Pin pivot;            ///< the fuselage on the bar's pivot
+    SimTK::MobilizedBody fuselage;              ///< the same mobilized body as pivot
     std::vector<SimTK::MobilizedBody::Slider> pistons;       ///< per gear
     std::vector<std::vector<SimTK::MobilizedBody>> wheels;   ///< per gear
-    SimTK::MobilizedBody::Slider shuttle;
-    SimTK::MobilizedBody::Pin launch_bar;
-    SimTK::Constraint::Ball engagement;
 
     std::vector<const GearForce*> gears;  ///< nose, main_left, main_right
     const HoldbackForce* holdback = nullptr;
     const CatapultForce* catapult = nullptr;
     const AirframeForce* airframe = nullptr;
 
-    SimTK::Vec3 pivot_P;          ///< launch bar pivot on the nose piston
+    SimTK::Vec3 pivot_P;          ///< launch bar pivot on the fuselage (nose strut cylinder)
     double fuselage_mass = 0;
 
     /// Launch bar angle to the deck (rad) and its axial force (N, tension +;
     /// needs Acceleration stage).
     double launchBarAngle(const SimTK::State& s) const;
     double launchBarForce(const SimTK::State& s) const;
-    bool engaged(const SimTK::State& s) const { return !engagement.isDisabled(s); }
+    /// Force of the shuttle on the bar's tip, deck axes, N (Acceleration stage).
+    SimTK::Vec3 engagementForce(const SimTK::State& s) const;
+    bool engaged(const SimTK::State& s) const { return bar_tip.isLocked(s); }
+    /// Pose the aircraft: the fuselage at X_GB (in the symmetry plane, pitch
+    /// θ = pitchAngle(X_GB.R())) with the bar's tip on the shuttle at the tow
+    /// height, the bar on its forward-pointing branch. Throws InputError when
+    /// the bar cannot reach the shuttle.
+    void setEngagedPose(SimTK::State& s, const SimTK::Transform& X_GB) const;
     /// Potential energy of gravity, J (zero at the deck).
     double gravityEnergy(const SimTK::State& s) const;
     /// Elastic energy stored in struts, tyres and the holdback, J.

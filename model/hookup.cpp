@@ -68,34 +68,15 @@ Guess guessPose(const ModelSpec& spec) {
     return g;
 }
 
-// Place the launch bar and the shuttle for a fuselage pose X_GB (pitch θ):
-// the bar's tip on the shuttle's engagement point at the tow height, on the
-// forward-pointing branch. The pivot is fixed to the fuselage, so the bar's
-// angle to the deck follows from sin φ = (z_pivot − z_tow)/L; the pin angle
-// relative to the fuselage is φ + θ.
-void placeEngagement(const LaunchModel& m, State& s, const Transform& X_GB, double theta) {
-    const double L = m.spec.launch_bar.length;
-    const Vec3 pivot = X_GB * m.pivot_P;
-    const double sin_phi = (pivot[2] - m.options.tow_height) / L;
-    if (std::abs(sin_phi) > 1.0)
-        throw InputError(m.spec.source, 0, fmt::format(
-            "<launch_bar> attribute 'angle': {:.2f} deg cannot be assembled: the bar ({} m) does not reach "
-            "the shuttle {:.3f} m below its pivot", m.spec.launch_bar.angle * 180 / Pi, L,
-            pivot[2] - m.options.tow_height));
-    const double phi = std::asin(sin_phi);
-    m.launch_bar.setOneQ(s, 0, phi + theta);
-    m.shuttle.setOneQ(s, 0, pivot[0] + L * std::cos(phi));
-}
-
 // Static equilibrium by Newton's method on the planar coordinates.
 //
 // Unknowns: fuselage pitch, x (unless held) and height; each piston's
-// stroke. The launch bar and the shuttle follow from the engagement
-// (placeEngagement), so the constraint holds exactly at every evaluation.
-// Equations: zero accelerations of the fuselage and the pistons at rest
-// (u = 0); the bar's and the shuttle's accelerations vanish with them (the
-// constraint ties them to the rest). Wheel spin and the lateral degrees of
-// freedom carry no load at rest and stay put. The Jacobian is by central
+// stroke; the shuttle, the bar and the pivot follow (setEngagedPose).
+// Equations: zero accelerations at rest (u = 0) of the shuttle (unless the
+// fuselage is held: then the aircraft and shuttle together are free to
+// roll, no horizontal force acting), of the bar about the deck's y, of the
+// pivot and of the pistons. Wheel spin and the lateral degrees of freedom
+// carry no load at rest and stay put. The Jacobian is by central
 // differences; steps are limited and backtracked on the residual weighted to
 // a fraction of the weight (the contacts and stops are piecewise smooth).
 class StaticSolve {
@@ -105,9 +86,9 @@ public:
         const double W = m.spec.aircraft.mass * m.spec.deck.gravity;
         w_.resize(n_);
         int k = 0;
-        w_[k++] = m.spec.aircraft.Iyy / W;  // pitch: rad/s² → N·m per (W · 1 m)
+        w_[k++] = m.spec.aircraft.Iyy / W;  // bar: rad/s² → N·m per (W · 1 m)
         if (!hold_x) w_[k++] = m.spec.aircraft.mass / W;
-        w_[k++] = m.spec.aircraft.mass / W;
+        w_[k++] = m.spec.aircraft.Iyy / W;  // pivot
         for (const GearSpec& g : m.spec.gears) w_[k++] = g.unsprung_mass / W;
     }
 
@@ -173,18 +154,15 @@ private:
         const double theta = x[k++];
         const double px = hold_x_ ? x0_ : x[k++];
         const double pz = x[k++];
-        const Transform X_GB(Rotation(-theta, YAxis), Vec3(px, 0, pz));
-        m_.fuselage.setQToFitTransform(s, X_GB);
+        m_.setEngagedPose(s, Transform(Rotation(-theta, YAxis), Vec3(px, 0, pz)));
         for (const auto& p : m_.pistons) p.setOneQ(s, 0, x[k++]);
-        placeEngagement(m_, s, X_GB, theta);
         m_.system.realize(s, Stage::Acceleration);
         const Vector& udot = s.getUDot();
-        const int u0 = m_.fuselage.getFirstUIndex(s);
         Eigen::VectorXd F(n_);
         k = 0;
-        F[k++] = udot[u0 + 1];                // pitch (about y)
-        if (!hold_x_) F[k++] = udot[u0 + 3];  // along the deck
-        F[k++] = udot[u0 + 5];                // vertical
+        F[k++] = udot[m_.launch_bar.getFirstUIndex(s) + 1];  // bar about the deck's y
+        if (!hold_x_) F[k++] = udot[m_.shuttle.getFirstUIndex(s)];
+        F[k++] = udot[m_.pivot.getFirstUIndex(s)];
         for (const auto& p : m_.pistons) F[k++] = udot[p.getFirstUIndex(s)];
         return F;
     }
@@ -220,7 +198,7 @@ Hookup solveHookup(const ModelSpec& spec) {
     opt.load_factor = 0.0;
     auto a = std::make_unique<LaunchModel>(spec, opt);
     State s = a->system.getDefaultState();
-    a->fuselage.setQToFitTransform(s, X_GB0);
+    a->setEngagedPose(s, X_GB0);
     for (std::size_t i = 0; i < spec.gears.size(); ++i)
         a->pistons[i].setOneQ(s, 0, guess.strokes[i]);
     HoldbackGeometry detached;
@@ -249,6 +227,10 @@ Hookup solveHookup(const ModelSpec& spec) {
         auto b = std::make_unique<LaunchModel>(spec, opt);
         State sb = transferState(*b, *prev, s);
         sb.updU() = 0;
+        // The aircraft hangs from the shuttle in the tree: keep its pose
+        // when the tow height changes, the bar taking up the difference.
+        prev->system.realize(s, Stage::Position);
+        b->setEngagedPose(sb, prev->fuselage.getBodyTransform(s));
         b->holdback->setGeometry(sb, hg);
         if (prestretch) {
             // Start with the holdback taut (its unloaded length is a kink):
@@ -261,7 +243,7 @@ Hookup solveHookup(const ModelSpec& spec) {
                                             pull / cos_h, 0.0, el.fractureElongation());
             b->system.realize(sb, Stage::Position);
             const Transform X = b->fuselage.getBodyTransform(sb);
-            b->fuselage.setQToFitTransform(sb, Transform(X.R(), X.p() + Vec3(d / cos_h, 0, 0)));
+            b->setEngagedPose(sb, Transform(X.R(), X.p() + Vec3(d / cos_h, 0, 0)));
         }
         StaticSolve(*b, false).solve(sb);
         s = sb;

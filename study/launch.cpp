@@ -71,9 +71,9 @@ private:
 
 // End of the power stroke: the shuttle reaches the end of the stroke. The
 // motor stops, the brake takes the shuttle, and the shuttle's spreader lets
-// the launch bar go: the engagement constraint is disabled and the bar is
-// held by its uplock (its pin locked), the bar's small relative motion being
-// removed impulsively (booked in the energy audit).
+// the launch bar go: the bar's tip is unlocked from the shuttle and the bar
+// is held by its uplock (its pivot locked), the bar's small relative motion
+// being removed impulsively (booked in the energy audit).
 class StrokeEndWitness final : public TriggeredEventHandler {
 public:
     StrokeEndWitness(const LaunchModel& m, EventLog& log, double end, double x0)
@@ -91,8 +91,8 @@ public:
         log_.separation = s.getTime();
         log_.end_speed = m_.fuselage.getBodyOriginVelocity(s)[0];
         log_.stroke_length = m_.fuselage.getBodyOriginLocation(s)[0] - x0_;
-        m_.engagement.disable(s);
-        m_.launch_bar.lock(s, Motion::Velocity);
+        m_.bar_tip.unlock(s);
+        m_.pivot.lock(s, Motion::Velocity);
         m_.system.realize(s, Stage::Velocity);
         log_.event_energy_loss += ke0 - m_.system.calcKineticEnergy(s);
         log_.note(s.getTime(), "separation");
@@ -177,6 +177,7 @@ std::string componentName(const LaunchModel& m, MobilizedBodyIndex i) {
     if (i == m.fuselage.getMobilizedBodyIndex()) return "fuselage";
     if (i == m.shuttle.getMobilizedBodyIndex()) return "shuttle";
     if (i == m.launch_bar.getMobilizedBodyIndex()) return "launch bar";
+    if (i == m.bar_tip.getMobilizedBodyIndex()) return "launch bar tip";
     for (std::size_t g = 0; g < m.pistons.size(); ++g) {
         if (i == m.pistons[g].getMobilizedBodyIndex()) return "gear " + m.spec.gears[g].name + " strut";
         for (const auto& w : m.wheels[g])
@@ -279,12 +280,6 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
             throw RunError(fmt::format("{}: the state became NaN at t = {:.4f} s (divergence)",
                                        bad, st.getTime()));
         m.system.realize(st, Stage::Velocity);
-        if (m.engaged(st)) {
-            const double err = m.engagement.getPositionErrors(st).norm();
-            if (err > 1e-4)
-                throw RunError(fmt::format("launch bar engagement: constraint violated by {:.3g} m at t = {:.4f} s",
-                                           err, st.getTime()));
-        }
         const double h = m.fuselage.getBodyOriginLocation(st)[2];
         if (std::abs(h) > 1e3 || m.fuselage.getBodyOriginVelocity(st).norm() > 1e3)
             throw RunError(fmt::format("fuselage: diverged (height {:.3g} m) at t = {:.4f} s", h, st.getTime()));

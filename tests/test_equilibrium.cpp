@@ -29,10 +29,8 @@ Balance hookupBalance(const std::vector<std::string>& overrides) {
     b.weight = spec.aircraft.mass * spec.deck.gravity;
     b.angle = m.launchBarAngle(h.state);
     // The whole engagement force, not only its axial part: the 40 kg bar is
-    // carried partly by the shuttle. Simbody's reaction "on body 1" reads as
-    // the negative of the shuttle's force on the bar (see launchBarForce()).
-    const Vec3 on_bar_G = -(m.launch_bar.getBodyRotation(h.state) *
-                            m.engagement.getBallReactionForceOnBody1(h.state));
+    // carried partly by the shuttle.
+    const Vec3 on_bar_G = m.engagementForce(h.state);
     b.bar_down = -on_bar_G[2];
     const HoldbackReport hb = m.holdback->report(h.state);
     b.holdback_down = -hb.force_on_fitting_G[2];
