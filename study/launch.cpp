@@ -111,7 +111,7 @@ public:
         : TriggeredEventHandler(Stage::Velocity), m_(m), log_(log), gear_(gear) {
         getTriggerInfo().setTriggerOnRisingSignTransition(false);
     }
-    Real getValue(const State& s) const override { return m_.gears[gear_]->report(s).max_deflection; }
+    Real getValue(const State& s) const override { return m_.gears[gear_]->maxDeflection(s); }
     void handleEvent(State& s, Real, bool&) const override {
         if (!log_.gear_liftoff[gear_]) {
             log_.gear_liftoff[gear_] = s.getTime();
@@ -119,7 +119,7 @@ public:
         }
         if (log_.liftoff) return;
         for (const GearForce* g : m_.gears)
-            if (g->report(s).max_deflection > 0) return;
+            if (g->maxDeflection(s) > 0) return;
         log_.liftoff = s.getTime();
         log_.note(s.getTime(), "liftoff");
     }
@@ -137,38 +137,50 @@ struct EnergyBooks {
     double balance() const { return ke + pe + stored - w_motor - w_thrust - w_aero + dissipated; }
 };
 
-EnergyBooks energyBooks(const LaunchModel& m, const State& s, double event_loss) {
+// Every force element's report at one state, evaluated once.
+struct Snapshot {
+    std::vector<GearReport> gears;
+    HoldbackReport holdback;
+    CatapultReport catapult;
+    AirframeReport airframe;
+};
+
+Snapshot snapshot(const LaunchModel& m, const State& s) {
+    Snapshot r;
+    for (const GearForce* g : m.gears) r.gears.push_back(g->report(s));
+    r.holdback = m.holdback->report(s);
+    r.catapult = m.catapult->report(s);
+    r.airframe = m.airframe->report(s);
+    return r;
+}
+
+EnergyBooks energyBooks(const LaunchModel& m, const State& s, const Snapshot& r, double event_loss) {
     EnergyBooks e;
     e.ke = m.system.calcKineticEnergy(s);
     e.pe = m.gravityEnergy(s);
-    const CatapultReport c = m.catapult->report(s);
-    const AirframeReport a = m.airframe->report(s);
-    const HoldbackReport h = m.holdback->report(s);
-    e.w_motor = c.work_motor;
-    e.w_thrust = a.work_thrust;
-    e.w_aero = a.work_aero;
-    e.stored = 0;
-    e.dissipated = c.dissipated_brake + event_loss;
-    for (const GearForce* g : m.gears) {
-        const GearReport r = g->report(s);
-        e.stored += r.stored_energy;
-        e.dissipated += r.dissipated_strut + r.dissipated_tyre;
+    e.w_motor = r.catapult.work_motor;
+    e.w_thrust = r.airframe.work_thrust;
+    e.w_aero = r.airframe.work_aero;
+    e.dissipated = r.catapult.dissipated_brake + event_loss;
+    for (const GearReport& g : r.gears) {
+        e.stored += g.stored_energy;
+        e.dissipated += g.dissipated_strut + g.dissipated_tyre;
     }
     // Work done on the holdback: its elastic energy plus what it dissipated.
-    e.stored += h.work_in;
+    e.stored += r.holdback.work_in;
     return e;
 }
 
 // Largest values over the run.
 struct Peaks {
     double nlg_force = 0, mlg_force = 0, nlg_stroke = 0, mlg_stroke = 0, holdback_force = 0;
-    void add(const LaunchModel& m, const State& s) {
-        const GearReport n = m.gears[0]->report(s), l = m.gears[1]->report(s), r = m.gears[2]->report(s);
+    void add(const Snapshot& r) {
+        const GearReport &n = r.gears[0], &l = r.gears[1], &rr = r.gears[2];
         nlg_force = std::max(nlg_force, n.normal);
-        mlg_force = std::max(mlg_force, l.normal + r.normal);
+        mlg_force = std::max(mlg_force, l.normal + rr.normal);
         nlg_stroke = std::max(nlg_stroke, n.stroke);
-        mlg_stroke = std::max(mlg_stroke, 0.5 * (l.stroke + r.stroke));
-        holdback_force = std::max(holdback_force, m.holdback->report(s).element.force);
+        mlg_stroke = std::max(mlg_stroke, 0.5 * (l.stroke + rr.stroke));
+        holdback_force = std::max(holdback_force, r.holdback.element.force);
     }
 };
 
@@ -251,20 +263,23 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     res.series.rows.reserve(n_out + 1);
 
     m.system.realize(integ.getState(), Stage::Acceleration);
-    const double balance0 = energyBooks(m, integ.getState(), 0).balance();
+    const double balance0 = energyBooks(m, integ.getState(), snapshot(m, integ.getState()), 0).balance();
     const bool tty = options.progress && isatty(fileno(stderr));
 
+    Peaks peaks;
     auto record = [&](const State& st) {
         m.system.realize(st, Stage::Acceleration);
         const Transform& X = m.fuselage.getBodyTransform(st);
         const Vec3 v = m.fuselage.getBodyOriginVelocity(st);
         const Vec3 a = m.fuselage.getBodyOriginAcceleration(st);
         const Vec3 w = m.fuselage.getBodyAngularVelocity(st);
-        const GearReport n = m.gears[0]->report(st), l = m.gears[1]->report(st), r = m.gears[2]->report(st);
-        const HoldbackReport h = m.holdback->report(st);
-        const CatapultReport c = m.catapult->report(st);
-        const AirframeReport af = m.airframe->report(st);
-        const double e_bal = energyBooks(m, st, log.event_energy_loss).balance() - balance0;
+        const Snapshot snap = snapshot(m, st);
+        const GearReport &n = snap.gears[0], &l = snap.gears[1], &r = snap.gears[2];
+        const HoldbackReport& h = snap.holdback;
+        const CatapultReport& c = snap.catapult;
+        const AirframeReport& af = snap.airframe;
+        peaks.add(snap);
+        const double e_bal = energyBooks(m, st, snap, log.event_energy_loss).balance() - balance0;
         res.series.rows.push_back({
             st.getTime(), X.p()[0] - x0, X.p()[2], v[0], v[2], a[0], pitchAngle(X.R()) * kDeg,
             -dot(w, Vec3(X.R().y())) * kDeg, n.normal, l.normal + r.normal, n.stroke,
@@ -285,9 +300,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
             throw RunError(fmt::format("fuselage: diverged (height {:.3g} m) at t = {:.4f} s", h, st.getTime()));
     };
 
-    Peaks peaks;
     record(integ.getState());
-    peaks.add(m, integ.getState());
     // Peaks are taken at every accepted step as well as at every report, so
     // they do not depend on the output interval.
     StepperHooks hooks;
@@ -295,13 +308,12 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     hooks.report = [&](const State& st) {
         check(st);
         record(st);
-        peaks.add(m, st);
         if (tty && ++k_report % 100 == 0) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
             std::fprintf(stderr, "\r  t = %.2f / %.2f s   wall %.1f s   ", st.getTime(), spec.simulation.t_end, wall);
         }
     };
-    hooks.step = [&](const State& st) { peaks.add(m, st); };
+    hooks.step = [&](const State& st) { peaks.add(snapshot(m, st)); };
     hooks.sync = [&](const State& adv, State& rep) { m.holdback->setHistory(rep, m.holdback->history(adv)); };
     try {
         runWithDenseOutput(m.system, integ, spec.simulation.t_end, dt, hooks);
@@ -314,7 +326,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
 
     const State& sf = integ.getState();
     m.system.realize(sf, Stage::Acceleration);
-    const EnergyBooks eb = energyBooks(m, sf, log.event_energy_loss);
+    const EnergyBooks eb = energyBooks(m, sf, snapshot(m, sf), log.event_energy_loss);
 
     // Summary.
     auto& S = res.summary;

@@ -63,6 +63,15 @@ void GearForce::evaluate(const State& s, GearReport& r, std::array<Wheel, kMaxWh
     r.dissipated_tyre = z_.value(s, 2 * nw + 1);
 }
 
+double GearForce::maxDeflection(const State& s) const {
+    double d = -1e9;
+    for (const MobilizedBody& b : wheels_) {
+        const Vec3 p = b.getBodyOriginLocation(s);
+        d = std::max(d, tyre_.params().outer_radius - (p[2] - deck_.height(p[0])));
+    }
+    return d;
+}
+
 GearReport GearForce::report(const State& s) const {
     GearReport r;
     std::array<Wheel, kMaxWheels> w;

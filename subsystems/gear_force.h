@@ -42,6 +42,9 @@ public:
               const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck);
 
     GearReport report(const SimTK::State& s) const;
+    /// Largest tyre deflection (negative: airborne), m; Position stage, cheap
+    /// (the lift-off witness).
+    double maxDeflection(const SimTK::State& s) const;
     const std::string& name() const { return name_; }
     const OleoStrut& strut() const { return strut_; }
     const AnalyticTyre& tyre() const { return tyre_; }
