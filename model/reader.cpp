@@ -363,6 +363,18 @@ private:
                      "p0 " + show("oleo", "p0", o.p0) + " is not > p_atm " + show("oleo", "p_atm", o.p_atm) +
                          "; p0 is the absolute gas pressure, which must exceed atmospheric to extend the strut");
             }
+            // The gas must not be compressed to nothing inside the stroke: the
+            // whole gas volume (both chambers) must exceed the swept volume.
+            const double swept = o.piston_area * o.stroke;
+            if (!(o.V0 + o.V0_high > swept)) {
+                const bool two = o.V0_high > 0;
+                fail(at_.oleos[i], two ? "V0_high" : "V0",
+                     std::string(two ? "V0 + V0_high " : "V0 ") +
+                         units::format(o.V0 + o.V0_high, "L") + " does not exceed the swept volume piston_area x stroke " +
+                         units::format(swept, "L") + ": the gas would be compressed to nothing inside the stroke and "
+                         "the strut would lock; allowed: " + (two ? "V0 + V0_high" : "V0") + " > " + units::format(swept, "L") +
+                         " (or a shorter stroke or smaller piston_area)");
+            }
             if (o.orifice_area > o.hydraulic_area) {
                 fail(at_.oleos[i], "orifice_area",
                      "orifice_area " + show("oleo", "orifice_area", o.orifice_area) + " is larger than hydraulic_area " +

@@ -171,6 +171,22 @@ EnergyBooks energyBooks(const LaunchModel& m, const State& s, const Snapshot& r,
     return e;
 }
 
+// A tyre pressed down to its rim: the analytic tyre's law ends there, so
+// the run cannot go on honestly.
+void checkTyres(const LaunchModel& m, const Snapshot& r, double t) {
+    for (std::size_t g = 0; g < r.gears.size(); ++g) {
+        const AnalyticTyreParams& p = m.spec.gears[g].tyre;
+        const double limit = p.outer_radius - p.rim_radius;
+        for (int i = 0; i < r.gears[g].wheels; ++i) {
+            const double d = r.gears[g].tyres[i].deflection;
+            if (d > limit)
+                throw RunError(fmt::format("gear {} tyre {}: pressed down to its rim (deflection {:.4f} m, "
+                                           "limit outer_radius - rim_radius = {:.4f} m) at t = {:.4f} s",
+                                           m.spec.gears[g].name, i + 1, d, limit, t));
+        }
+    }
+}
+
 // Largest values over the run.
 struct Peaks {
     double nlg_force = 0, mlg_force = 0, nlg_stroke = 0, mlg_stroke = 0, holdback_force = 0;
@@ -274,6 +290,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         const Vec3 a = m.fuselage.getBodyOriginAcceleration(st);
         const Vec3 w = m.fuselage.getBodyAngularVelocity(st);
         const Snapshot snap = snapshot(m, st);
+        checkTyres(m, snap, st.getTime());
         const GearReport &n = snap.gears[0], &l = snap.gears[1], &r = snap.gears[2];
         const HoldbackReport& h = snap.holdback;
         const CatapultReport& c = snap.catapult;
@@ -313,7 +330,11 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
             std::fprintf(stderr, "\r  t = %.2f / %.2f s   wall %.1f s   ", st.getTime(), spec.simulation.t_end, wall);
         }
     };
-    hooks.step = [&](const State& st) { peaks.add(snapshot(m, st)); };
+    hooks.step = [&](const State& st) {
+        const Snapshot snap = snapshot(m, st);
+        checkTyres(m, snap, st.getTime());
+        peaks.add(snap);
+    };
     hooks.sync = [&](const State& adv, State& rep) { m.holdback->setHistory(rep, m.holdback->history(adv)); };
     try {
         runWithDenseOutput(m.system, integ, spec.simulation.t_end, dt, hooks);

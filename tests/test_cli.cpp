@@ -124,6 +124,28 @@ TEST(Cli, BadOverrideWritesNothing) {
     EXPECT_FALSE(fs::exists(dir));
 }
 
+TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
+    // Nose tyres a tenth as stiff hold the hook-up but are pressed down to
+    // their rims by the launch bar's pull after release.
+    const fs::path dir = scratch("run_failed");
+    const Result r = run("run " + kModel + " --quiet --out " + dir.string() +
+                         " --set \"gear[nose]/tyre@stiffness=0.25 MN/m\"");
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("gear nose tyre"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("pressed down to its rim"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find(" at t = 0.4"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(Cli, TyreOnItsRimAtHookupIsAnInputError) {
+    const fs::path dir = scratch("on_rims");
+    const Result r = run("run " + kModel + " --quiet --out " + dir.string() +
+                         " --set \"gear[nose]/tyre@stiffness=0.05 MN/m\"");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("pressed down to its rim in the tensioned hook-up"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST(Cli, UnassemblableLaunchBarAngleIsAnInputError) {
     const fs::path dir = scratch("no_assembly");
     const Result r = run("run " + kModel + " --quiet --out " + dir.string() +

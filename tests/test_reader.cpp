@@ -388,6 +388,17 @@ TEST(ReadModelErrors, CrossFieldRules) {
         expectInputError(t, lineOf(t, "mass=\"400 kg\""), {"<aircraft> mass 400 kg is not larger than the gear unsprung masses"});
     }
     {
+        // The reference sheet's 2.0 L high-pressure chamber: 3.0 + 2.0 L of
+        // gas against 0.0113 m^2 x 0.45 m = 5.085 L swept.
+        const std::string t = replaced(base, "V0_high=\"2.2 L\"", "V0_high=\"2.0 L\"");
+        expectInputError(t, lineOf(t, "V0_high=\"2.0 L\""),
+                         {"<gear name=\"nose\"><oleo> V0 + V0_high 5 L does not exceed the swept volume piston_area x stroke 5.085 L",
+                          "the strut would lock", "allowed: V0 + V0_high > 5.085 L"});
+        const std::string u = replaced(base, "V0=\"6.25 L\" gamma=\"1.1\"", "V0=\"5.5 L\" gamma=\"1.1\"");
+        expectInputError(u, lineOf(u, "V0=\"5.5 L\""),
+                         {"<gear name=\"main_left\"><oleo> V0 5.5 L does not exceed the swept volume piston_area x stroke 5.72 L"});
+    }
+    {
         const std::string t = replaced(base, "wheel_spacing=\"0.25 m\"", "wheel_spacing=\"0.1 m\"");
         expectInputError(t, lineOf(t, "wheel_spacing"), {"<gear name=\"nose\"> wheel_spacing 0.1 m is less than the tyre section_width"});
     }
