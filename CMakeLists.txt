@@ -28,6 +28,11 @@ add_subdirectory(subsystems)
 add_subdirectory(model)
 add_subdirectory(study)
 
+if(CATAPULT_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()
+
 if(CATAPULT_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

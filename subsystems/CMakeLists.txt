@@ -1,3 +1,5 @@
+add_subdirectory(fe)
+
 add_library(subsystems STATIC
   aerodynamics.cpp
   airframe_force.cpp
@@ -10,5 +12,5 @@ add_library(subsystems STATIC
   release_element.cpp
 )
 target_include_directories(subsystems PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(subsystems PUBLIC ${Simbody_LIBRARIES} Eigen3::Eigen)
+target_link_libraries(subsystems PUBLIC fe ${Simbody_LIBRARIES} Eigen3::Eigen)
 target_include_directories(subsystems SYSTEM PUBLIC ${Simbody_INCLUDE_DIR})

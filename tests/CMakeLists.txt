@@ -27,6 +27,15 @@ catapult_test_suite(unit_tests unit
   test_release_element.cpp
   test_units.cpp
 )
+catapult_test_suite(fe_unit_tests unit
+  fe/test_deck_contact.cpp
+  fe/test_gas_cavity.cpp
+  fe/test_hex8.cpp
+  fe/test_membrane.cpp
+  fe/test_mooney_rivlin.cpp
+  fe/test_tyre_mesh.cpp
+  fe/test_vtk_writer.cpp
+)
 catapult_test_suite(verification_tests verification
   test_convergence.cpp
 )

@@ -1,0 +1,13 @@
+# The explicit finite-element engine (architecture.md): data-oriented arrays
+# of nodes and elements, no Simbody.
+add_library(fe STATIC
+  deck_contact.cpp
+  gas_cavity.cpp
+  hex8.cpp
+  membrane.cpp
+  mooney_rivlin.cpp
+  tyre_mesh.cpp
+  vtk_writer.cpp
+)
+target_include_directories(fe PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fe PUBLIC Eigen3::Eigen)

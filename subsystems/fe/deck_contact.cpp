@@ -1,0 +1,1 @@
+#include "subsystems/fe/deck_contact.h"

@@ -1,0 +1,1 @@
+#include "subsystems/fe/gas_cavity.h"

@@ -1,0 +1,1 @@
+#include "subsystems/fe/hex8.h"

@@ -1,0 +1,1 @@
+#include "subsystems/fe/membrane.h"

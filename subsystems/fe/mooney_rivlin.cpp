@@ -1,0 +1,1 @@
+#include "subsystems/fe/mooney_rivlin.h"

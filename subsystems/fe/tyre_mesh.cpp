@@ -1,0 +1,1 @@
+#include "subsystems/fe/tyre_mesh.h"

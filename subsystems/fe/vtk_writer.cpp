@@ -1,0 +1,1 @@
+#include "subsystems/fe/vtk_writer.h"

@@ -1,0 +1,3 @@
+#include <gtest/gtest.h>
+
+#include "subsystems/fe/hex8.h"
