@@ -254,6 +254,34 @@ private:
         }
     }
 
+    // The optional load–deflection rows of a tyre.
+    void readTyreCurve(const XMLElement* tyre, AnalyticTyreParams& t) {
+        if (!tyre) return;
+        const XMLElement* previous = nullptr;
+        for (const XMLElement* p = child(tyre, "load_point"); p; p = p->NextSiblingElement("load_point")) {
+            const schema::TyreLoadPoint row = read<schema::TyreLoadPoint>(p);
+            if (previous && !(row.deflection > t.table_deflection.back())) {
+                reader<schema::TyreLoadPoint>(*p).fail(
+                    p->GetLineNum(), label(*p) + " attribute 'deflection': " + std::string(trim(p->Attribute("deflection"))) +
+                                         " is not greater than the previous row's " +
+                                         std::string(trim(previous->Attribute("deflection"))) + " (line " +
+                                         std::to_string(previous->GetLineNum()) + "); deflection must increase strictly");
+            }
+            if (previous && row.load < t.table_load.back()) {
+                reader<schema::TyreLoadPoint>(*p).fail(
+                    p->GetLineNum(), label(*p) + " attribute 'load': " + std::string(trim(p->Attribute("load"))) +
+                                         " is less than the previous row's " + std::string(trim(previous->Attribute("load"))) +
+                                         " (line " + std::to_string(previous->GetLineNum()) + "); load must not decrease with deflection");
+            }
+            t.table_deflection.push_back(row.deflection);
+            t.table_load.push_back(row.load);
+            previous = p;
+        }
+        if (t.table_deflection.size() == 1)
+            throw InputError(doc_.name(), previous->GetLineNum(),
+                             label(*previous) + " is the only row; a load-deflection curve needs at least 2 <load_point deflection=... load=.../> rows");
+    }
+
     void readGears(const XMLElement* root, std::vector<GearSpec>& gears) {
         const schema::Element& spec = schema::binding<GearSpec>().element;
         const std::vector<std::string>& names = spec.attribute("name")->choices;
@@ -282,6 +310,7 @@ private:
             const XMLElement* tyre = child(g, "tyre");
             gear.oleo = read<OleoStrutParams>(oleo);
             gear.tyre = read<AnalyticTyreParams>(tyre);
+            readTyreCurve(tyre, gear.tyre);
             gears.push_back(std::move(gear));
             at_.gears.push_back(g);
             at_.oleos.push_back(oleo ? oleo : g);

@@ -465,6 +465,20 @@ const Binding<AnalyticTyreParams>& binding<AnalyticTyreParams>() {
             .real("relaxation_length", &Tyre::relaxation_length, "m", gt(0), le(5), "slip relaxation length sigma")
             .real("mass", &Tyre::mass, "kg", gt(0), le(1000), "wheel and tyre mass")
             .real("spin_inertia", &Tyre::spin_inertia, "kg*m^2", gt(0), le(100), "wheel and tyre inertia about the axle")
+            .children({"load_point"})
+            .build();
+    return b;
+}
+
+template <>
+const Binding<TyreLoadPoint>& binding<TyreLoadPoint>() {
+    using P = TyreLoadPoint;
+    static const Binding<P> b =
+        Builder<P>("load_point", "one row of the tyre's radial load-deflection curve (measured or calibrated from the FE tyre); "
+                                 "when given (at least 2 rows, deflection strictly increasing, load not decreasing) it replaces stiffness and stiffening_deflection")
+            .real("deflection", &P::deflection, "mm", ge(0), le(1000), "radial deflection").required()
+            .real("load", &P::load, "kN", ge(0), le(1e5), "radial load at that deflection").required()
+            .repeated()
             .build();
     return b;
 }
@@ -610,6 +624,7 @@ const std::vector<const Element*>& elements() {
         &binding<AeroParams>().element,       &binding<AeroPoint>().element,
         &binding<EngineParams>().element,     &binding<GearSpec>().element,
         &binding<OleoStrutParams>().element,  &binding<AnalyticTyreParams>().element,
+        &binding<TyreLoadPoint>().element,
         &binding<LaunchBarSpec>().element,    &binding<HoldbackSpec>().element,
         &binding<ReleaseElementParams>().element, &binding<CatapultSpec>().element,
         &binding<LinearMotorParams>().element, &binding<ThrustProfileParams>().element,

@@ -101,6 +101,12 @@ struct AeroPoint {
     double alpha = 0, CL = 0, CD = 0, Cm = 0;
 };
 
+/// One row of a tyre's measured or FE-calibrated load–deflection curve
+/// (gear/tyre/load_point), SI.
+struct TyreLoadPoint {
+    double deflection = 0, load = 0;
+};
+
 /// Where a bound attribute's value goes in its struct.
 template <class T>
 using Member = std::variant<double T::*, int T::*, double& (*)(T&)>;
@@ -125,6 +131,7 @@ template <> const Binding<ModelSpec>& binding<ModelSpec>();
 template <> const Binding<AircraftSpec>& binding<AircraftSpec>();
 template <> const Binding<AeroParams>& binding<AeroParams>();
 template <> const Binding<AeroPoint>& binding<AeroPoint>();
+template <> const Binding<TyreLoadPoint>& binding<TyreLoadPoint>();
 template <> const Binding<EngineParams>& binding<EngineParams>();
 template <> const Binding<GearSpec>& binding<GearSpec>();
 template <> const Binding<OleoStrutParams>& binding<OleoStrutParams>();

@@ -451,3 +451,54 @@ TEST(ReadModelErrors, IntegerChoiceAndText) {
 
 }  // namespace
 }  // namespace catapult
+
+namespace catapult {
+namespace {
+
+const char* kNoseTyreEnd = "spin_inertia=\"0.45 kg*m^2\"/>";
+
+TEST(ReadModel, TyreLoadDeflectionRowsReplaceTheAnalyticCurve) {
+    const std::string t = replaced(defaultText(), kNoseTyreEnd,
+                                   "spin_inertia=\"0.45 kg*m^2\">\n"
+                                   "      <load_point deflection=\"0 mm\" load=\"0 kN\"/>\n"
+                                   "      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
+                                   "      <load_point deflection=\"60 mm\" load=\"300 kN\"/>\n"
+                                   "    </tyre>");
+    const ModelSpec m = readModel(ModelDocument::parse(t, "table.xml"));
+    const AnalyticTyreParams& n = m.gear("nose").tyre;
+    ASSERT_EQ(n.table_deflection.size(), 3u);
+    EXPECT_DOUBLE_EQ(n.table_deflection[1], 0.020);
+    EXPECT_DOUBLE_EQ(n.table_load[2], 300e3);
+    EXPECT_TRUE(m.gear("main_left").tyre.table_deflection.empty()) << "rows belong to the one tyre";
+    // The law now interpolates the rows: halfway between 20 and 60 mm.
+    EXPECT_NEAR(AnalyticTyre(n).elasticLoad(0.040), 185e3, 1e-6);
+}
+
+TEST(ReadModelErrors, TyreLoadDeflectionRules) {
+    auto rows = [](const std::string& inner) {
+        return replaced(defaultText(), kNoseTyreEnd, std::string("spin_inertia=\"0.45 kg*m^2\">\n") + inner + "    </tyre>");
+    };
+    {
+        const std::string t = rows("      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
+                                   "      <load_point deflection=\"20 mm\" load=\"90 kN\"/>\n");
+        expectInputError(t, lineOf(t, "load=\"90 kN\""),
+                         {"<load_point> attribute 'deflection': 20 mm is not greater than the previous row's 20 mm",
+                          "deflection must increase strictly"});
+    }
+    {
+        const std::string t = rows("      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
+                                   "      <load_point deflection=\"30 mm\" load=\"60 kN\"/>\n");
+        expectInputError(t, lineOf(t, "load=\"60 kN\""), {"attribute 'load': 60 kN is less than the previous row's 70 kN"});
+    }
+    {
+        const std::string t = rows("      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n");
+        expectInputError(t, lineOf(t, "<load_point"), {"is the only row", "at least 2 <load_point"});
+    }
+    {
+        const std::string t = rows("      <load_point deflection=\"20 mm\"/>\n      <load_point deflection=\"30 mm\" load=\"90 kN\"/>\n");
+        expectInputError(t, lineOf(t, "<load_point"), {"'load'"});
+    }
+}
+
+}  // namespace
+}  // namespace catapult
