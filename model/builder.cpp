@@ -142,6 +142,12 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
     Force::Custom(forces, af);
     airframe = af;
 
+    if (ac.tail_bumper.present) {
+        auto* tb = new TailBumperForce(forces, fuselage, ac.tail_bumper, deck);
+        Force::Custom(forces, tb);
+        tail_bumper = tb;
+    }
+
     for (std::size_t i = 0; i < spec.gears.size(); ++i) {
         const GearSpec& g = spec.gears[i];
         auto* gf = new GearForce(g.name, forces, fuselage, pistons[i], wheels[i], strutAxis(g.rake),
@@ -223,6 +229,7 @@ double LaunchModel::gravityEnergy(const State& s) const {
 double LaunchModel::storedEnergy(const State& s) const {
     double E = holdback->report(s).element.elastic_energy;
     for (const GearForce* g : gears) E += g->report(s).stored_energy;
+    if (tail_bumper) E += tail_bumper->report(s).contact.stored_energy;
     return E;
 }
 

@@ -19,6 +19,7 @@
 #include "subsystems/catapult_force.h"
 #include "subsystems/gear_force.h"
 #include "subsystems/holdback_force.h"
+#include "subsystems/tail_bumper_force.h"
 
 namespace catapult {
 
@@ -63,6 +64,7 @@ public:
     const HoldbackForce* holdback = nullptr;
     const CatapultForce* catapult = nullptr;
     const AirframeForce* airframe = nullptr;
+    const TailBumperForce* tail_bumper = nullptr;  ///< null when the model has none
 
     SimTK::Vec3 pivot_P;          ///< launch bar pivot on the fuselage (nose strut cylinder)
     double fuselage_mass = 0;
@@ -81,7 +83,7 @@ public:
     void setEngagedPose(SimTK::State& s, const SimTK::Transform& X_GB) const;
     /// Potential energy of gravity, J (zero at the deck).
     double gravityEnergy(const SimTK::State& s) const;
-    /// Elastic energy stored in struts, tyres and the holdback, J.
+    /// Elastic energy stored in struts, tyres, the holdback and the tail bumper, J.
     double storedEnergy(const SimTK::State& s) const;
 };
 

@@ -228,6 +228,10 @@ private:
         const XMLElement* aero = child(e, "aero");
         a.aero = read<AeroParams>(aero);
         a.engine = read<EngineParams>(child(e, "engine"));
+        if (const XMLElement* tb = child(e, "tail_bumper")) {
+            a.tail_bumper = read<TailBumperParams>(tb);
+            a.tail_bumper.present = true;
+        }
 
         AeroTable& table = a.aero.table;
         const XMLElement* previous = nullptr;

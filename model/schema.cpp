@@ -348,7 +348,7 @@ const Binding<AircraftSpec>& binding<AircraftSpec>() {
             .real("Iyy", &A::Iyy, "kg*m^2", gt(0), kAnyHigh, "pitch inertia about the CG")
             .real("Izz", &A::Izz, "kg*m^2", gt(0), kAnyHigh, "yaw inertia about the CG")
             .real("Ixz", &A::Ixz, "kg*m^2", kAnyLow, kAnyHigh, "product of inertia about the CG")
-            .children({"aero", "engine"})
+            .children({"aero", "engine", "tail_bumper"})
             .build();
     return b;
 }
@@ -395,6 +395,22 @@ const Binding<EngineParams>& binding<EngineParams>() {
             .real("thrust_angle", &P::thrust_angle, "deg", ge(-30), le(30), "nose-up tilt of the thrust line from body x")
             .real("x", &P::x, "m", ge(-50), le(50), "thrust point, body x")
             .real("z", &P::z, "m", ge(-10), le(10), "thrust point, body z")
+            .build();
+    return b;
+}
+
+template <>
+const Binding<TailBumperParams>& binding<TailBumperParams>() {
+    using P = TailBumperParams;
+    static const Binding<P> b =
+        Builder<P>("tail_bumper", "lowest point of the aft fuselage: penalty contact with the deck (tail strike); omit for none")
+            .real("x", &P::x, "m", ge(-50), le(50), "contact point, body x from the CG").required()
+            .real("y", &P::y, "m", ge(-20), le(20), "contact point, body y from the CG")
+            .real("z", &P::z, "m", ge(-10), le(10), "contact point, body z from the CG").required()
+            .real("stiffness", &P::stiffness, "MN/m", gt(0), le(1e4), "contact stiffness k")
+            .real("damping", &P::damping, "kN*s/m", ge(0), le(1e4), "contact damping c")
+            .real("friction", &P::friction, "", ge(0), le(2), "friction coefficient on the deck")
+            .real("friction_velocity", &P::friction_velocity, "m/s", gt(0), le(10), "sliding speed at which friction is fully developed")
             .build();
     return b;
 }
@@ -622,7 +638,8 @@ const std::vector<const Element*>& elements() {
     static const std::vector<const Element*> all = {
         &binding<ModelSpec>().element,        &binding<AircraftSpec>().element,
         &binding<AeroParams>().element,       &binding<AeroPoint>().element,
-        &binding<EngineParams>().element,     &binding<GearSpec>().element,
+        &binding<EngineParams>().element,     &binding<TailBumperParams>().element,
+        &binding<GearSpec>().element,
         &binding<OleoStrutParams>().element,  &binding<AnalyticTyreParams>().element,
         &binding<TyreLoadPoint>().element,
         &binding<LaunchBarSpec>().element,    &binding<HoldbackSpec>().element,

@@ -132,6 +132,7 @@ template <> const Binding<AircraftSpec>& binding<AircraftSpec>();
 template <> const Binding<AeroParams>& binding<AeroParams>();
 template <> const Binding<AeroPoint>& binding<AeroPoint>();
 template <> const Binding<TyreLoadPoint>& binding<TyreLoadPoint>();
+template <> const Binding<TailBumperParams>& binding<TailBumperParams>();
 template <> const Binding<EngineParams>& binding<EngineParams>();
 template <> const Binding<GearSpec>& binding<GearSpec>();
 template <> const Binding<OleoStrutParams>& binding<OleoStrutParams>();

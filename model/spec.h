@@ -10,6 +10,7 @@
 #include "subsystems/linear_motor.h"
 #include "subsystems/oleo_strut.h"
 #include "subsystems/release_element.h"
+#include "subsystems/tail_bumper.h"
 
 namespace catapult {
 
@@ -18,6 +19,7 @@ struct AircraftSpec {
     double Ixx = 1.40e5, Iyy = 1.70e5, Izz = 2.95e5, Ixz = 0;  ///< about the CG, kg·m²
     AeroParams aero;
     EngineParams engine;
+    TailBumperParams tail_bumper;     ///< present only if the model has <tail_bumper>
 };
 
 struct GearSpec {

@@ -38,7 +38,7 @@ const double kDeg = 180.0 / SimTK::Pi;
 
 /// Times at which the events happened, filled by the handlers.
 struct EventLog {
-    std::optional<double> release, stroke_end, separation, liftoff;
+    std::optional<double> release, stroke_end, separation, liftoff, tail_strike;
     std::vector<std::optional<double>> gear_liftoff;
     double end_speed = 0, stroke_length = 0;
     double event_energy_loss = 0;  // kinetic energy removed by impulsive events, J
@@ -130,6 +130,24 @@ private:
     std::size_t gear_;
 };
 
+// Tail strike: the tail bumper's clearance falls through zero.
+class TailStrikeWitness final : public TriggeredEventHandler {
+public:
+    TailStrikeWitness(const LaunchModel& m, EventLog& log)
+        : TriggeredEventHandler(Stage::Position), m_(m), log_(log) {
+        getTriggerInfo().setTriggerOnRisingSignTransition(false);
+    }
+    Real getValue(const State& s) const override { return m_.tail_bumper->clearance(s); }
+    void handleEvent(State& s, Real, bool&) const override {
+        if (!log_.tail_strike) log_.tail_strike = s.getTime();
+        log_.note(s.getTime(), "tail_strike");
+    }
+
+private:
+    const LaunchModel& m_;
+    EventLog& log_;
+};
+
 // Energy books: total mechanical energy plus the work and dissipation
 // integrals; constant for an exact solution.
 struct EnergyBooks {
@@ -143,6 +161,7 @@ struct Snapshot {
     HoldbackReport holdback;
     CatapultReport catapult;
     AirframeReport airframe;
+    TailBumperReport tail;  ///< zero without a tail bumper
 };
 
 Snapshot snapshot(const LaunchModel& m, const State& s) {
@@ -151,6 +170,7 @@ Snapshot snapshot(const LaunchModel& m, const State& s) {
     r.holdback = m.holdback->report(s);
     r.catapult = m.catapult->report(s);
     r.airframe = m.airframe->report(s);
+    if (m.tail_bumper) r.tail = m.tail_bumper->report(s);
     return r;
 }
 
@@ -168,6 +188,8 @@ EnergyBooks energyBooks(const LaunchModel& m, const State& s, const Snapshot& r,
     }
     // Work done on the holdback: its elastic energy plus what it dissipated.
     e.stored += r.holdback.work_in;
+    e.stored += r.tail.contact.stored_energy;
+    e.dissipated += r.tail.dissipated;
     return e;
 }
 
@@ -190,7 +212,10 @@ void checkTyres(const LaunchModel& m, const Snapshot& r, double t) {
 // Largest values over the run.
 struct Peaks {
     double nlg_force = 0, mlg_force = 0, nlg_stroke = 0, mlg_stroke = 0, holdback_force = 0;
+    double tail_clearance = std::numeric_limits<double>::infinity(), tail_force = 0;
     void add(const Snapshot& r) {
+        tail_clearance = std::min(tail_clearance, r.tail.clearance);
+        tail_force = std::max(tail_force, r.tail.contact.normal);
         const GearReport &n = r.gears[0], &l = r.gears[1], &rr = r.gears[2];
         nlg_force = std::max(nlg_force, n.normal);
         mlg_force = std::max(mlg_force, l.normal + rr.normal);
@@ -260,6 +285,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         lm.system.addEventHandler(new StrokeEndWitness(lm, log, stroke_end_q, x0));
         for (std::size_t g = 0; g < lm.gears.size(); ++g)
             lm.system.addEventHandler(new LiftoffWitness(lm, log, g));
+        if (lm.tail_bumper) lm.system.addEventHandler(new TailStrikeWitness(lm, log));
     });
     State s = transferState(m, *hook.model, hook.state);
 
@@ -274,6 +300,10 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     LaunchResult res;
     res.fidelity = "reduced";
     res.series.columns = kColumns;
+    if (m.tail_bumper) {
+        res.series.columns.push_back("tail_clearance_m");
+        res.series.columns.push_back("tail_bumper_force_N");
+    }
     const double dt = spec.simulation.output_interval;
     const int n_out = static_cast<int>(std::floor(spec.simulation.t_end / dt + 1e-9));
     res.series.rows.reserve(n_out + 1);
@@ -305,6 +335,10 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
             n.strut.total(), std::max(0.0, n.max_deflection), std::max(0.0, 0.5 * (l.max_deflection + r.max_deflection)),
             m.launchBarAngle(st) * kDeg, h.element.strain, c.travel - hook.shuttle_start, c.speed,
             c.brake, c.motor.voltage, c.motor.current, af.aero.lift, af.aero.drag, af.thrust.thrust, e_bal});
+        if (m.tail_bumper) {
+            res.series.rows.back().push_back(snap.tail.clearance);
+            res.series.rows.back().push_back(snap.tail.contact.normal);
+        }
     };
     auto check = [&](const State& st) {
         const std::string bad = nonFinite(m, st);
@@ -382,6 +416,9 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         }
     }
     S["release_load_N"] = peaks.holdback_force;
+    S["tail_strike_time_s"] = log.tail_strike;
+    S["min_tail_clearance_m"] = m.tail_bumper ? std::optional<double>(peaks.tail_clearance) : std::nullopt;
+    S["max_tail_bumper_force_N"] = m.tail_bumper ? std::optional<double>(peaks.tail_force) : std::nullopt;
     S["release_element_fracture_load_N"] = m.holdback->element().fractureForce();
     S["hold_force_N"] = m.catapult->profile().hold_force;
     S["tow_height_m"] = hook.tow_height;

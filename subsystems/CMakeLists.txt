@@ -10,6 +10,8 @@ add_library(subsystems STATIC
   linear_motor.cpp
   oleo_strut.cpp
   release_element.cpp
+  tail_bumper.cpp
+  tail_bumper_force.cpp
 )
 target_include_directories(subsystems PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(subsystems PUBLIC fe ${Simbody_LIBRARIES} Eigen3::Eigen)

@@ -51,6 +51,9 @@ TEST_F(DefaultLaunch, ReleaseLoadIsTheElementsOwnFractureLoad) {
                                   e.ultimate);
     const double fracture = sigma * e.neck_area;
     EXPECT_NEAR(key("release_load_N"), fracture, 0.05 * fracture);  // 5 %: issue bound
+    // The witness ends a step exactly at ε_m and the peak is taken at every
+    // step, so the load is σ(ε_m)·A to the integrator's accuracy.
+    EXPECT_NEAR(key("release_load_N"), fracture, 1e-3 * fracture);
     EXPECT_GT(key("release_time_s"), 0.0);
 }
 
@@ -121,6 +124,26 @@ TEST_F(DefaultLaunch, OutputsCarryEveryContractColumnAndKey) {
                           "min_pitch_deg_first_1s", "max_pitch_rate_dps_after_stroke_end", "pitch_deg_end",
                           "energy_residual", "wall_time_s"})
         EXPECT_TRUE(result_->summary.count(k)) << k;
+}
+
+
+// A tail bumper placed 0.15 m above the deck at rest touches when the
+// aircraft pitches up on its main wheels: the contact must hold it (a few
+// centimetres of penetration at 5 MN/m), the strike is an event, and the
+// energy books still close with the bumper's stored and dissipated energy.
+TEST(TailStrike, BumperHoldsTheTailAndTheBooksClose) {
+    const ModelSpec spec = loadModel(kModel, {"simulation@fidelity=reduced", "aircraft/tail_bumper@z=-1.45 m"});
+    const LaunchResult r = runLaunch(spec);
+    const auto strike = r.summary.at("tail_strike_time_s");
+    ASSERT_TRUE(strike.has_value()) << "no tail strike with the bumper 0.15 m above the deck";
+    EXPECT_GT(*strike, *r.summary.at("stroke_end_time_s")) << "rotation starts when the bar lets go";
+    EXPECT_GT(*r.summary.at("max_tail_bumper_force_N"), 1e4);
+    // 5 cm: the bumper's load over its stiffness with margin (about 100 kN / 5 MN/m = 2 cm).
+    EXPECT_GT(*r.summary.at("min_tail_clearance_m"), -0.05);
+    EXPECT_LT(*r.summary.at("energy_residual"), 1e-4);  // 1e-4: the default run's books close to 1e-7
+    bool listed = false;
+    for (const std::string& e : r.events) listed = listed || e.find("tail_strike") != std::string::npos;
+    EXPECT_TRUE(listed);
 }
 
 }  // namespace

@@ -36,6 +36,9 @@
     </aero>
     <!-- One F100-class engine at full power (S), lapse 10 % per 100 m/s (A). -->
     <engine thrust="71.2 kN" lapse="1.0e-3 s/m" thrust_angle="0 deg" x="-5.0 m" z="0.0 m"/>
+    <!-- Tail bumper at the lowest point of the aft centre body (A: X-47B-like planform, 11.6 m long):
+         1.0 m above the deck at rest; it touches at about 12 deg of pitch on the main wheels. -->
+    <tail_bumper x="-5.5 m" z="-0.6 m" stiffness="5 MN/m" damping="50 kN*s/m" friction="0.4"/>
   </aircraft>
 
   <!-- Nose gear: two-stage oleo, twin 22x6.6-10 tyres (size S, rest A).
