@@ -111,10 +111,22 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
                                      piston_body, Transform(strutFrame(g.rake), Vec3(0)));
         pistons.push_back(piston);
         std::vector<MobilizedBody> ws;
-        const double Iz = g.tyre.spin_inertia, Ix = 0.5 * Iz + 1e-3;
+        double m_wheel = g.tyre.mass, Iz = g.tyre.spin_inertia;
+        if (o.fe_tyres) {
+            const std::size_t gi = pistons.size() - 1;
+            m_wheel -= o.fe_free_mass.at(gi);
+            Iz -= o.fe_free_spin_inertia.at(gi);
+            if (!(m_wheel > 0) || !(Iz > 0))
+                throw InputError(spec.source, 0, fmt::format(
+                    "<gear name=\"{}\"><tyre> attributes 'mass' and 'spin_inertia': {} kg and {} kg*m^2 do not exceed "
+                    "the FE tyre's own {:.3f} kg and {:.4f} kg*m^2 (the wheel and the beads carry the rest); allowed: larger "
+                    "mass and spin_inertia, or a thinner <fe> rubber",
+                    g.name, g.tyre.mass, g.tyre.spin_inertia, o.fe_free_mass.at(gi), o.fe_free_spin_inertia.at(gi)));
+        }
+        const double Ix = 0.5 * Iz + 1e-3;
         for (int i = 0; i < g.wheels; ++i) {
             const double y = (g.wheels == 1) ? 0.0 : (i == 0 ? 0.5 : -0.5) * g.wheel_spacing;
-            Body::Rigid wheel_body(MassProperties(g.tyre.mass, Vec3(0), Inertia(Ix, Ix, Iz)));
+            Body::Rigid wheel_body(MassProperties(m_wheel, Vec3(0), Inertia(Ix, Ix, Iz)));
             ws.push_back(MobilizedBody::Pin(piston, Transform(axleFrame(), Vec3(0, y, 0)), wheel_body,
                                             Transform()));
         }
@@ -151,7 +163,7 @@ LaunchModel::LaunchModel(const ModelSpec& s, const BuildOptions& o,
     for (std::size_t i = 0; i < spec.gears.size(); ++i) {
         const GearSpec& g = spec.gears[i];
         auto* gf = new GearForce(g.name, forces, fuselage, pistons[i], wheels[i], strutAxis(g.rake),
-                                 g.oleo, g.tyre, deck);
+                                 g.oleo, g.tyre, deck, o.fe_tyres);
         Force::Custom(forces, gf);
         gears.push_back(gf);
     }

@@ -34,6 +34,13 @@ double pitchAngle(const SimTK::Rotation& R_GB);
 struct BuildOptions {
     double tow_height = 0.2;     ///< shuttle engagement point above the deck, m
     double load_factor = 1.0;    ///< share of the engine's thrust and the take-tension applied
+    /// Full fidelity: the wheels' tyres are FE tyres outside Simbody, whose
+    /// held loads the gears apply; each wheel body then carries only the
+    /// wheel and the tyre's bead nodes: per gear, the FE tyre's free mass (kg)
+    /// and spin inertia (kg·m²) are taken off the gear's tyre mass and
+    /// spin_inertia.
+    bool fe_tyres = false;
+    std::vector<double> fe_free_mass, fe_free_spin_inertia;  ///< per gear
 };
 
 class LaunchModel {

@@ -315,6 +315,11 @@ private:
             gear.oleo = read<OleoStrutParams>(oleo);
             gear.tyre = read<AnalyticTyreParams>(tyre);
             readTyreCurve(tyre, gear.tyre);
+            if (const XMLElement* fe = child(tyre, "fe")) {
+                gear.fe_tyre = read<FeTyreSpec>(fe);
+                gear.fe_tyre.rubber = read<fe::MooneyRivlinParams>(child(fe, "rubber"));
+                gear.fe_tyre.fabric = read<fe::MembraneMaterial>(child(fe, "fabric"));
+            }
             gears.push_back(std::move(gear));
             at_.gears.push_back(g);
             at_.oleos.push_back(oleo ? oleo : g);
@@ -407,6 +412,12 @@ private:
                          units::format(swept, "L") + ": the gas would be compressed to nothing inside the stroke and "
                          "the strut would lock; allowed: " + (two ? "V0 + V0_high" : "V0") + " > " + units::format(swept, "L") +
                          " (or a shorter stroke or smaller piston_area)");
+            }
+            const fe::MooneyRivlinParams& rub = g.fe_tyre.rubber;
+            if (!(rub.A + rub.B > 0)) {
+                fail(at_.gears[i], nullptr,
+                     "<tyre><fe><rubber> A + B = " + units::format(rub.A + rub.B, "MPa") +
+                         " is not > 0; the rubber's shear modulus 2(A + B) must be positive");
             }
             if (o.orifice_area > o.hydraulic_area) {
                 fail(at_.oleos[i], "orifice_area",

@@ -481,7 +481,54 @@ const Binding<AnalyticTyreParams>& binding<AnalyticTyreParams>() {
             .real("relaxation_length", &Tyre::relaxation_length, "m", gt(0), le(5), "slip relaxation length sigma")
             .real("mass", &Tyre::mass, "kg", gt(0), le(1000), "wheel and tyre mass")
             .real("spin_inertia", &Tyre::spin_inertia, "kg*m^2", gt(0), le(100), "wheel and tyre inertia about the axle")
-            .children({"load_point"})
+            .children({"load_point", "fe"})
+            .build();
+    return b;
+}
+
+template <>
+const Binding<FeTyreSpec>& binding<FeTyreSpec>() {
+    using P = FeTyreSpec;
+    static const Binding<P> b =
+        Builder<P>("fe", "the finite-element tyre (full fidelity): mesh, thicknesses, tread contact; with <rubber> and <fabric>")
+            .real("rim_width", &P::rim_width, "m", ge(0), le(2), "between the rim flanges (0: 0.7 of the section width)")
+            .real("tread_thickness", &P::tread_thickness, "mm", gt(0), le(500), "rubber thickness at the crown")
+            .real("carcass_thickness", &P::carcass_thickness, "mm", gt(0), le(500), "sidewall rubber thickness")
+            .integer("elements_around", &P::elements_around, 3, 2000, "hexahedra around the circumference")
+            .integer("elements_across", &P::elements_across, 2, 500, "hexahedra along the section from bead to bead")
+            .integer("elements_through", &P::elements_through, 1, 20, "hexahedra through the rubber thickness")
+            .real("rubber_damping", &P::rubber_damping, "s", ge(0), le(1e-2), "stiffness-proportional damping beta of the rubber (hysteresis)")
+            .real("penalty_scale", &P::penalty_scale, "", gt(0), le(4), "tread-deck penalty scale n of Eq. 13")
+            .real("stiffening", &P::stiffening, "", ge(1), le(100), "nonlinear penalty parameter epsilon of Eq. 11 (1: linear)")
+            .real("contact_thickness", &P::contact_thickness, "mm", gt(0), le(100), "contact thickness H_cont of Eq. 11")
+            .real("contact_damping", &P::contact_damping, "", ge(0), le(1), "contact damping ratio xi of Eq. 12")
+            .children({"rubber", "fabric"})
+            .build();
+    return b;
+}
+
+template <>
+const Binding<fe::MooneyRivlinParams>& binding<fe::MooneyRivlinParams>() {
+    using P = fe::MooneyRivlinParams;
+    static const Binding<P> b =
+        Builder<P>("rubber", "the tyre's rubber, compressible Mooney-Rivlin (Eq. 23); shear modulus 2(A + B)")
+            .real("A", &P::A, "MPa", ge(-100), le(100), "Mooney-Rivlin A (C10)")
+            .real("B", &P::B, "MPa", ge(-100), le(100), "Mooney-Rivlin B (C01)")
+            .real("nu", &P::nu, "", ge(0), le(0.4999), "Poisson's ratio at small strain")
+            .real("density", &P::density, "kg/m^3", gt(0), le(5000), "rubber density")
+            .build();
+    return b;
+}
+
+template <>
+const Binding<fe::MembraneMaterial>& binding<fe::MembraneMaterial>() {
+    using P = fe::MembraneMaterial;
+    static const Binding<P> b =
+        Builder<P>("fabric", "the tyre's inner cord layer as an isotropic membrane (St Venant-Kirchhoff)")
+            .real("E", &P::youngs_modulus, "GPa", gt(0), le(1000), "homogenised Young's modulus")
+            .real("nu", &P::poisson_ratio, "", gt(-1), le(0.5), "Poisson's ratio")
+            .real("thickness", &P::thickness, "mm", gt(0), le(100), "layer thickness")
+            .real("density", &P::density, "kg/m^3", gt(0), le(20000), "layer density")
             .build();
     return b;
 }
@@ -629,6 +676,8 @@ const Binding<SimulationSpec>& binding<SimulationSpec>() {
             .real("output_interval", &S::output_interval, "ms", gt(0), le(1000), "time between output rows")
             .real("accuracy", &S::accuracy, "", gt(0), le(0.1), "integrator relative accuracy")
             .real("max_step", &S::max_step, "ms", gt(0), le(1000), "largest integrator step")
+            .real("coupling_step", &S::coupling_step, "ms", gt(0), le(10), "macro step H of the FE-multibody coupling (full fidelity)")
+            .real("fe_step_safety", &S::fe_step_safety, "", gt(0), le(1), "FE time step over the stable step of Eq. 5 (full fidelity)")
             .choice("fidelity", {"reduced", "full"}, "reduced", "reduced: analytic tyres, lumped release element; full: FE")
             .build();
     return b;
@@ -641,7 +690,8 @@ const std::vector<const Element*>& elements() {
         &binding<EngineParams>().element,     &binding<TailBumperParams>().element,
         &binding<GearSpec>().element,
         &binding<OleoStrutParams>().element,  &binding<AnalyticTyreParams>().element,
-        &binding<TyreLoadPoint>().element,
+        &binding<TyreLoadPoint>().element,    &binding<FeTyreSpec>().element,
+        &binding<fe::MooneyRivlinParams>().element, &binding<fe::MembraneMaterial>().element,
         &binding<LaunchBarSpec>().element,    &binding<HoldbackSpec>().element,
         &binding<ReleaseElementParams>().element, &binding<CatapultSpec>().element,
         &binding<LinearMotorParams>().element, &binding<ThrustProfileParams>().element,

@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "subsystems/aerodynamics.h"
+#include "subsystems/fe/membrane.h"
+#include "subsystems/fe/mooney_rivlin.h"
 #include "subsystems/analytic_tyre.h"
 #include "subsystems/linear_motor.h"
 #include "subsystems/oleo_strut.h"
@@ -22,6 +24,26 @@ struct AircraftSpec {
     TailBumperParams tail_bumper;     ///< present only if the model has <tail_bumper>
 };
 
+/// The finite-element tyre of a gear's wheels (full fidelity): mesh density
+/// and thicknesses, the rubber (Eq. 23), the fabric layer and the tread's
+/// contact with the deck (Eqs. 6–17). The outer and rim radii, the section
+/// width, the inflation pressure and the friction come from the gear's tyre.
+struct FeTyreSpec {
+    double rim_width = 0.0;            ///< between the rim flanges, m (0: 0.7 of the section width)
+    double tread_thickness = 0.020;    ///< rubber at the crown, m
+    double carcass_thickness = 0.010;  ///< sidewall rubber, m
+    int elements_around = 72;         ///< converged to 1.4 % at rated deflection (tests/fe)
+    int elements_across = 16;
+    int elements_through = 1;
+    fe::MooneyRivlinParams rubber;
+    double rubber_damping = 0.0;       ///< stiffness-proportional damping β (hysteresis), s
+    fe::MembraneMaterial fabric;
+    double penalty_scale = 0.1;        ///< contact penalty scale n of Eq. 13
+    double stiffening = 1.0;           ///< ε of Eq. 11 (1: linear penalty)
+    double contact_thickness = 5e-3;   ///< H_cont of Eq. 11, m
+    double contact_damping = 0.1;      ///< ξ of Eq. 12, fraction of critical
+};
+
 struct GearSpec {
     std::string name;                 ///< nose, main_left, main_right
     double x = 0, y = 0, z = 0;       ///< strut top (attachment) in body axes, m
@@ -32,6 +54,7 @@ struct GearSpec {
     double wheel_spacing = 0.0;       ///< distance between twin wheel centres, m
     OleoStrutParams oleo;
     AnalyticTyreParams tyre;
+    FeTyreSpec fe_tyre;
 };
 
 struct LaunchBarSpec {
@@ -77,7 +100,9 @@ struct SimulationSpec {
     double t_end = 5.0;               ///< s
     double output_interval = 1e-3;    ///< s
     double accuracy = 1e-5;           ///< integrator relative accuracy
-    double max_step = 2e-3;           ///< s
+    double max_step = 5e-3;           ///< s
+    double coupling_step = 5e-4;      ///< macro step H of the FE–multibody coupling, s
+    double fe_step_safety = 0.9;      ///< the FE step over its stable step (Eq. 5)
     Fidelity fidelity = Fidelity::Reduced;
 };
 

@@ -10,16 +10,32 @@ using namespace SimTK;
 GearForce::GearForce(std::string name, const GeneralForceSubsystem& forces,
                      const MobilizedBody& fuselage, const MobilizedBody::Slider& piston,
                      std::vector<MobilizedBody> wheels, const UnitVec3& axis_B,
-                     const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck)
+                     const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck,
+                     bool fe_tyres)
     : name_(std::move(name)), forces_(forces), fuselage_(fuselage), piston_(piston),
-      wheels_(std::move(wheels)), axis_B_(axis_B), strut_(strut), tyre_(tyre), deck_(deck) {
+      wheels_(std::move(wheels)), axis_B_(axis_B), strut_(strut), tyre_(tyre), deck_(deck),
+      fe_tyres_(fe_tyres) {
     if (wheels_.empty() || wheels_.size() > kMaxWheels)
         throw std::invalid_argument("gear " + name_ + ": one or two wheels");
 }
 
 void GearForce::realizeTopology(State& s) const {
-    z_.allocate(s, forces_.getMySubsystemIndex(), 2 * static_cast<int>(wheels_.size()) + 2);
+    z_.allocate(s, forces_.getMySubsystemIndex(), 2 * static_cast<int>(wheels_.size()) + 3);
+    held_ix_ = s.allocateDiscreteVariable(forces_.getMySubsystemIndex(), Stage::Dynamics,
+                                          new Value<std::array<HeldTyreLoad, kMaxWheels>>());
 }
+
+const HeldTyreLoad& GearForce::heldLoad(const State& s, int wheel) const {
+    return Value<std::array<HeldTyreLoad, kMaxWheels>>::downcast(
+               s.getDiscreteVariable(forces_.getMySubsystemIndex(), held_ix_)).get()[wheel];
+}
+
+void GearForce::setHeldLoad(State& s, int wheel, const HeldTyreLoad& load) const {
+    Value<std::array<HeldTyreLoad, kMaxWheels>>::updDowncast(
+        s.updDiscreteVariable(forces_.getMySubsystemIndex(), held_ix_)).upd()[wheel] = load;
+}
+
+double GearForce::feWork(const State& s) const { return z_.value(s, 2 * static_cast<int>(wheels_.size()) + 2); }
 
 void GearForce::evaluate(const State& s, GearReport& r, std::array<Wheel, kMaxWheels>& w) const {
     const int nw = static_cast<int>(wheels_.size());
@@ -40,6 +56,20 @@ void GearForce::evaluate(const State& s, GearReport& r, std::array<Wheel, kMaxWh
         const double zd = deck_.height(wh.p[0]), dz = deck_.slope(wh.p[0]);
         const double h = wh.p[2] - zd;
         const double h_dot = wh.v[2] - dz * wh.v[0];
+        if (fe_tyres_) {
+            // The FE tyre's held load; the deflection is the axle's height
+            // below the tyre's unloaded radius (for output only).
+            const HeldTyreLoad& held = heldLoad(s, i);
+            wh.c = TyreContact{};
+            wh.c.deflection = std::max(0.0, tyre_.params().outer_radius - h);
+            wh.c.normal = held.deck_load;
+            wh.F = held.force;
+            F_lower += wh.F;
+            r.tyres[i] = wh.c;
+            r.normal += wh.c.normal;
+            r.max_deflection = std::max(r.max_deflection, tyre_.params().outer_radius - h);
+            continue;
+        }
         const double kappa = z_.value(s, 2 * i), alpha = z_.value(s, 2 * i + 1);
         wh.c = tyre_.contact(h, h_dot, wh.v[0], wh.v[1], wh.omega, kappa, alpha);
         // The normal force acts along ∇(z − z_d(x)) so that its power is N·ḣ.
@@ -77,7 +107,8 @@ GearReport GearForce::report(const State& s) const {
     std::array<Wheel, kMaxWheels> w;
     evaluate(s, r, w);
     r.stored_energy = strut_.airEnergy(r.stroke) + strut_.stopEnergy(r.stroke);
-    for (int i = 0; i < r.wheels; ++i) r.stored_energy += tyre_.elasticEnergy(r.tyres[i].deflection);
+    if (!fe_tyres_)  // an FE tyre's energy is in the FE books
+        for (int i = 0; i < r.wheels; ++i) r.stored_energy += tyre_.elasticEnergy(r.tyres[i].deflection);
     return r;
 }
 
@@ -88,12 +119,23 @@ void GearForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, Vecto
     evaluate(s, r, w);
     piston_.applyOneMobilityForce(s, 0, -r.strut.total(), mobilityForces);
     const int nw = static_cast<int>(wheels_.size());
+    double fe_power = 0;
     for (int i = 0; i < nw; ++i) {
+        if (fe_tyres_) {
+            const HeldTyreLoad& held = heldLoad(s, i);
+            wheels_[i].applyForceToBodyPoint(s, Vec3(0), held.force, bodyForces);
+            wheels_[i].applyBodyTorque(s, held.moment, bodyForces);
+            fe_power += dot(held.force, w[i].v) + dot(held.moment, wheels_[i].getBodyAngularVelocity(s));
+            z_.deriv(s, 2 * i) = 0;
+            z_.deriv(s, 2 * i + 1) = 0;
+            continue;
+        }
         wheels_[i].applyForceToBodyPoint(s, Vec3(0), w[i].F, bodyForces);
         wheels_[i].applyBodyTorque(s, w[i].c.spin_torque * w[i].axle, bodyForces);
         z_.deriv(s, 2 * i) = w[i].c.kappa_dot;
         z_.deriv(s, 2 * i + 1) = w[i].c.alpha_dot;
     }
+    z_.deriv(s, 2 * nw + 2) = fe_power;
     // Strut dissipation: orifice and friction (both ≥ 0) and end-stop damping.
     z_.deriv(s, 2 * nw) = (r.strut.damping + r.strut.friction + r.strut.stop_damping) * r.stroke_rate;
     z_.deriv(s, 2 * nw + 1) = r.dissipation_rate;

@@ -1,10 +1,17 @@
 #pragma once
 /// Simbody adapter for one landing gear: the oleo strut (OleoStrut) acting
-/// along the piston's slider and the analytic tyres (AnalyticTyre) of its
-/// wheels against the deck. Thin: it reads the state, calls the laws, applies
-/// the results, and writes the derivatives of its z block
-///   [κ₀, α₀, κ₁, α₁, …, D_strut, D_tyre]
-/// (tyre slip states, then the energy the strut and the tyres dissipated, J).
+/// along the piston's slider and the tyres of its wheels against the deck.
+/// Thin: it reads the state, calls the laws, applies the results, and writes
+/// the derivatives of its z block
+///   [κ₀, α₀, κ₁, α₁, …, D_strut, D_tyre, W_fe]
+/// (tyre slip states, the energy the strut and the analytic tyres
+/// dissipated, and the work of finite-element tyres on the wheels, J).
+///
+/// Tyres are either analytic (AnalyticTyre, reduced fidelity) or finite
+/// element (full fidelity): then the FE tyres live outside Simbody and hand
+/// their mean wrench over each coupling step to the gear, which holds it
+/// (a discrete variable, so a restored State reproduces the run) and applies
+/// it to the wheels through the next step (zero-order hold).
 #include <array>
 #include <string>
 #include <vector>
@@ -31,6 +38,14 @@ struct GearReport {
     double dissipation_rate = 0;          ///< W
 };
 
+/// The held load of one FE tyre on its wheel (deck axes), and what it saw.
+struct HeldTyreLoad {
+    SimTK::Vec3 force{0};       ///< on the wheel centre, N
+    SimTK::Vec3 moment{0};      ///< about the wheel centre, N·m
+    double deck_load = 0;       ///< Σ normal contact forces on the deck, N
+    int nodes_in_contact = 0;
+};
+
 class GearForce final : public SimTK::Force::Custom::Implementation {
 public:
     /// At most two wheels (the reader enforces it). The bearing side load is
@@ -39,7 +54,15 @@ public:
     GearForce(std::string name, const SimTK::GeneralForceSubsystem& forces,
               const SimTK::MobilizedBody& fuselage, const SimTK::MobilizedBody::Slider& piston,
               std::vector<SimTK::MobilizedBody> wheels, const SimTK::UnitVec3& axis_B,
-              const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck);
+              const OleoStrutParams& strut, const AnalyticTyreParams& tyre, DeckSurface deck,
+              bool fe_tyres = false);
+
+    bool feTyres() const { return fe_tyres_; }
+    /// FE tyres: the load held through the next coupling step.
+    const HeldTyreLoad& heldLoad(const SimTK::State& s, int wheel) const;
+    void setHeldLoad(SimTK::State& s, int wheel, const HeldTyreLoad& load) const;
+    /// FE tyres: the work of the held loads on the wheels so far, J.
+    double feWork(const SimTK::State& s) const;
 
     GearReport report(const SimTK::State& s) const;
     /// Largest tyre deflection (negative: airborne), m; Position stage, cheap
@@ -76,7 +99,9 @@ private:
     OleoStrut strut_;
     AnalyticTyre tyre_;
     DeckSurface deck_;
+    bool fe_tyres_ = false;
     ZBlock z_;
+    mutable SimTK::DiscreteVariableIndex held_ix_;
 };
 
 }  // namespace catapult

@@ -37,6 +37,9 @@ catapult_test_suite(fe_unit_tests unit
   fe/test_tyre_mesh.cpp
   fe/test_vtk_writer.cpp
 )
+catapult_test_suite(fe_verification_tests verification
+  fe/test_fe_tyre.cpp
+)
 catapult_test_suite(verification_tests verification
   test_convergence.cpp
 )

@@ -85,3 +85,45 @@ INSTANTIATE_TEST_SUITE_P(AcrossTheRange, HookupAngle, ::testing::Values(30.0, 42
 
 }  // namespace
 }  // namespace catapult
+
+namespace catapult {
+namespace {
+
+// The seam for finite-element tyres: a gear that applies held tyre loads
+// instead of its analytic tyres. Held loads equal to the analytic tyres'
+// forces at the hook-up must leave the aircraft just as static.
+TEST(FeTyreSeam, HeldLoadsEqualToTheAnalyticTyresKeepTheHookupStatic) {
+    const ModelSpec spec = loadModel(kModel);
+    Hookup h = solveHookup(spec);
+    const LaunchModel& a = *h.model;
+    a.system.realize(h.state, Stage::Acceleration);
+
+    BuildOptions opt = a.options;
+    opt.fe_tyres = true;
+    opt.fe_free_mass.assign(spec.gears.size(), 0.0);  // the wheel bodies as in the reduced model
+    opt.fe_free_spin_inertia.assign(spec.gears.size(), 0.0);
+    LaunchModel b(spec, opt);
+    State s = transferState(b, a, h.state);
+    double deck_load = 0;
+    for (std::size_t g = 0; g < spec.gears.size(); ++g) {
+        const GearReport r = a.gears[g]->report(h.state);
+        for (int i = 0; i < r.wheels; ++i) {
+            const TyreContact& c = r.tyres[i];
+            HeldTyreLoad held;
+            held.force = Vec3(c.fx, c.fy, c.normal);  // the flat deck: the normal is vertical
+            const Vec3 axle = a.wheels[g][i].getBodyRotation(h.state) * Vec3(0, 0, 1);
+            held.moment = c.spin_torque * axle;
+            held.deck_load = c.normal;
+            b.gears[g]->setHeldLoad(s, i, held);
+            deck_load += c.normal;
+        }
+    }
+    b.system.realize(s, Stage::Acceleration);
+    EXPECT_LT(s.getUDot().normInf(), 1e-6) << "the held loads act as the tyres did";
+    double reported = 0;
+    for (const GearForce* g : b.gears) reported += g->report(s).normal;
+    EXPECT_NEAR(reported, deck_load, 1e-9 * deck_load);
+}
+
+}  // namespace
+}  // namespace catapult

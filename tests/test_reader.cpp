@@ -437,7 +437,7 @@ TEST(ReadModelErrors, IntegerChoiceAndText) {
     }
     {
         const std::string t = replaced(base, "fidelity=\"reduced\"", "fidelity=\"ful\"");
-        expectInputError(t, lineOf(t, "fidelity"), {"<simulation> attribute 'fidelity'", "did you mean 'full'?"});
+        expectInputError(t, lineOf(t, "fidelity=\"ful\""), {"<simulation> attribute 'fidelity'", "did you mean 'full'?"});
     }
     {
         const std::string t = replaced(base, "material=\"steel\"", "material=\"titanium\"");
@@ -455,15 +455,15 @@ TEST(ReadModelErrors, IntegerChoiceAndText) {
 namespace catapult {
 namespace {
 
-const char* kNoseTyreEnd = "spin_inertia=\"0.45 kg*m^2\"/>";
+const char* kNoseTyreEnd = "spin_inertia=\"0.55 kg*m^2\">";
 
 TEST(ReadModel, TyreLoadDeflectionRowsReplaceTheAnalyticCurve) {
     const std::string t = replaced(defaultText(), kNoseTyreEnd,
-                                   "spin_inertia=\"0.45 kg*m^2\">\n"
+                                   "spin_inertia=\"0.55 kg*m^2\">\n"
                                    "      <load_point deflection=\"0 mm\" load=\"0 kN\"/>\n"
                                    "      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
                                    "      <load_point deflection=\"60 mm\" load=\"300 kN\"/>\n"
-                                   "    </tyre>");
+                                   );
     const ModelSpec m = readModel(ModelDocument::parse(t, "table.xml"));
     const AnalyticTyreParams& n = m.gear("nose").tyre;
     ASSERT_EQ(n.table_deflection.size(), 3u);
@@ -476,7 +476,7 @@ TEST(ReadModel, TyreLoadDeflectionRowsReplaceTheAnalyticCurve) {
 
 TEST(ReadModelErrors, TyreLoadDeflectionRules) {
     auto rows = [](const std::string& inner) {
-        return replaced(defaultText(), kNoseTyreEnd, std::string("spin_inertia=\"0.45 kg*m^2\">\n") + inner + "    </tyre>");
+        return replaced(defaultText(), kNoseTyreEnd, std::string("spin_inertia=\"0.55 kg*m^2\">\n") + inner);
     };
     {
         const std::string t = rows("      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
@@ -498,6 +498,32 @@ TEST(ReadModelErrors, TyreLoadDeflectionRules) {
         const std::string t = rows("      <load_point deflection=\"20 mm\"/>\n      <load_point deflection=\"30 mm\" load=\"90 kN\"/>\n");
         expectInputError(t, lineOf(t, "<load_point"), {"'load'"});
     }
+}
+
+}  // namespace
+}  // namespace catapult
+
+namespace catapult {
+namespace {
+
+TEST(ReadModel, FiniteElementTyresReadTheirMeshAndMaterials) {
+    const ModelSpec m = readModel(ModelDocument::parse(defaultText(), "default.xml"));
+    const FeTyreSpec& n = m.gear("nose").fe_tyre;
+    EXPECT_DOUBLE_EQ(n.tread_thickness, 0.015);
+    EXPECT_DOUBLE_EQ(n.carcass_thickness, 0.008);
+    EXPECT_EQ(n.elements_around, 72);
+    EXPECT_DOUBLE_EQ(m.gear("main_right").fe_tyre.tread_thickness, 0.020);
+    // Absent <rubber> and <fabric>: the reference sheet's tread rubber (shear
+    // modulus 2 MPa) and the engine's default cord layer.
+    EXPECT_DOUBLE_EQ(2 * (n.rubber.A + n.rubber.B), 2e6);
+    EXPECT_DOUBLE_EQ(n.fabric.youngs_modulus, 1e9);
+    EXPECT_DOUBLE_EQ(m.simulation.coupling_step, 5e-4);
+}
+
+TEST(ReadModelErrors, RubberShearModulusMustBePositive) {
+    const std::string t = replaced(defaultText(), "elements_through=\"1\"/>",
+                                   "elements_through=\"1\">\n        <rubber A=\"0.2 MPa\" B=\"-0.3 MPa\"/>\n      </fe>");
+    expectInputError(t, lineOf(t, "<gear name=\"nose\""), {"<tyre><fe><rubber> A + B = -0.1 MPa is not > 0"});
 }
 
 }  // namespace

@@ -54,7 +54,10 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="65 kN*s/m"/>
     <tyre outer_radius="0.279 m" rim_radius="0.127 m" section_width="0.168 m" pressure="2.4 MPa"
           stiffness="2.5 MN/m" stiffening_deflection="0.05 m" damping="3 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.45 kg*m^2"/>
+          rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.55 kg*m^2">
+      <!-- The FE tyre (full fidelity), A: 7.1 kg of rubber and fabric, 0.40 kg*m^2 of the 0.55 about the axle. -->
+      <fe tread_thickness="15 mm" carcass_thickness="8 mm" elements_around="72" elements_across="16" elements_through="1"/>
+    </tyre>
   </gear>
 
   <!-- Main gear: single-stage oleo (Currey's 4:1 and 3:1 ratios), 30x11.5-14.5 tyres.
@@ -70,7 +73,10 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.2 kg*m^2"/>
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
+      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle. -->
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" elements_around="72" elements_across="16" elements_through="1"/>
+    </tyre>
   </gear>
   <gear name="main_right" x="-0.825 m" y="-1.60 m" z="-0.30 m" length="1.272 m" rake="0 deg"
         unsprung_mass="120 kg" wheels="1">
@@ -82,7 +88,10 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.2 kg*m^2"/>
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
+      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle. -->
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" elements_around="72" elements_across="16" elements_through="1"/>
+    </tyre>
   </gear>
 
   <!-- Launch bar pinned to the nose strut cylinder (its pull goes through the oleo); the angle is the bar's angle to the

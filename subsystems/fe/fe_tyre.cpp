@@ -1,0 +1,415 @@
+#include "subsystems/fe/fe_tyre.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace catapult::fe {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+namespace {
+
+// Prefix a builder's message with the tyre's name.
+TyreMesh meshOf(const FeTyreParams& p) {
+    try {
+        return generateTyreMesh(p.geometry);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(p.name + ": " + e.what());
+    }
+}
+
+MooneyRivlin rubberOf(const FeTyreParams& p) {
+    try {
+        return MooneyRivlin(p.rubber);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(p.name + " rubber: " + e.what());
+    }
+}
+
+std::vector<Vector3d> placed(const std::vector<Vector3d>& X_W, const RigidMotion& m) {
+    std::vector<Vector3d> x(X_W.size());
+    for (std::size_t i = 0; i < X_W.size(); ++i) x[i] = m.R * X_W[i] + m.p;
+    return x;
+}
+
+// Rigid motion at fraction s ∈ [0, 1] of a step of length H from m0 to m1:
+// the centre on the cubic Hermite curve through both poses and velocities,
+// the rotation turning at the constant rate that takes R0 to R1.
+RigidMotion interpolate(const RigidMotion& m0, const RigidMotion& m1, double H, double s) {
+    RigidMotion m;
+    const double s2 = s * s, s3 = s2 * s;
+    m.p = (2 * s3 - 3 * s2 + 1) * m0.p + (s3 - 2 * s2 + s) * H * m0.v + (-2 * s3 + 3 * s2) * m1.p +
+          (s3 - s2) * H * m1.v;
+    m.v = ((6 * s2 - 6 * s) * m0.p + (3 * s2 - 4 * s + 1) * H * m0.v + (-6 * s2 + 6 * s) * m1.p +
+           (3 * s2 - 2 * s) * H * m1.v) / H;
+    const Eigen::AngleAxisd rel(Matrix3d(m0.R.transpose() * m1.R));
+    m.R = m0.R * Eigen::AngleAxisd(s * rel.angle(), rel.axis()).toRotationMatrix();
+    m.w = m0.R * (rel.axis() * (rel.angle() / H));
+    return m;
+}
+
+}  // namespace
+
+FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
+    : p_(p),
+      mesh_(meshOf(p)),
+      rubber_(rubberOf(p)),
+      hex_(mesh_.hexahedra, mesh_.nodes, rubber_),
+      membrane_(mesh_.inner_quads, mesh_.nodes, p.fabric) {
+    if (!(p.inflation_pressure > 0))
+        throw std::invalid_argument(p.name + ": attribute 'pressure': the inflation pressure must be > 0");
+    if (!(p.step_safety > 0 && p.step_safety <= 1))
+        throw std::invalid_argument(p.name + ": the FE step safety factor must be in (0, 1]");
+    const std::size_t n = mesh_.nodes.size();
+    X_W_ = mesh_.nodes;
+    is_rim_.assign(n, 0);
+    for (int i : mesh_.rim_nodes) is_rim_[i] = 1;
+    m_.assign(n, 0.0);
+    hex_.accumulateLumpedMasses(m_);
+    membrane_.addLumpedMasses(m_);
+    inv_m_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) inv_m_[i] = is_rim_[i] ? 0.0 : 1.0 / m_[i];
+    rim_ = at;
+    x_ = placed(X_W_, at);
+    v_.assign(n, Vector3d::Zero());
+    for (std::size_t i = 0; i < n; ++i) v_[i] = at.v + at.w.cross(x_[i] - at.p);
+    v_half_ = v_;
+    a_.assign(n, Vector3d::Zero());
+    f_int_.assign(n, Vector3d::Zero());
+    f_ext_.assign(n, Vector3d::Zero());
+    f_damp_.assign(n, Vector3d::Zero());
+
+    GasCavityParams g;
+    g.initial_pressure = p.inflation_pressure + p.ambient_pressure;
+    g.ambient_pressure = p.ambient_pressure;
+    gas_.emplace(mesh_.inner_quads, mesh_.rim_quads, x_, g);
+
+    dt_crit_ = estimateCriticalStep();
+    dt_ = p.step_safety * dt_crit_;
+
+    DeckContactParams c;
+    c.deck = p.deck;
+    c.penalty_scale = p.penalty_scale;
+    c.penalty_time_step = dt_;
+    c.stiffening = p.stiffening;
+    c.contact_thickness = p.contact_thickness;
+    c.damping_ratio = p.contact_damping;
+    c.friction = p.friction;
+    c.poisson_ratio = p.rubber.nu;
+    contact_.emplace(mesh_.tread_nodes, x_, c);
+    evaluateForces(dt_);
+}
+
+// Power iteration on M⁻¹K of the free nodes: K·q by central differences of
+// the internal and pressure forces, the Rayleigh quotient for λ.
+double FeTyre::estimateCriticalStep() {
+    const std::size_t n = x_.size();
+    std::vector<Vector3d>& q = mode_;
+    std::vector<Vector3d> xp(n), xm(n), fp(n), fm(n);
+    if (q.size() != n) {
+        q.assign(n, Vector3d::Zero());
+        std::mt19937 rng(12345);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        for (std::size_t i = 0; i < n; ++i)
+            if (!is_rim_[i]) q[i] = Vector3d(u(rng), u(rng), u(rng));
+    }
+    auto forces = [&](const std::vector<Vector3d>& x, std::vector<Vector3d>& f) {
+        std::fill(f.begin(), f.end(), Vector3d::Zero());
+        hex_.accumulateInternalForces(x, f);
+        membrane_.addInternalForces(x, f);
+        std::vector<Vector3d> pe(n, Vector3d::Zero());
+        gas_->addPressureForces(x, pe);
+        for (std::size_t i = 0; i < n; ++i) f[i] -= pe[i];
+    };
+    auto mnorm = [&](const std::vector<Vector3d>& y) {
+        double s = 0;
+        for (std::size_t i = 0; i < n; ++i) s += m_[i] * y[i].squaredNorm();
+        return std::sqrt(s);
+    };
+    const double size = p_.geometry.outer_radius;
+    double lambda = 0;
+    for (int it = 0; it < 1000; ++it) {
+        const double qn = mnorm(q);
+        double qmax = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            q[i] /= qn;
+            qmax = std::max(qmax, q[i].norm());
+        }
+        const double h = 1e-7 * size / qmax;
+        for (std::size_t i = 0; i < n; ++i) {
+            xp[i] = x_[i] + h * q[i];
+            xm[i] = x_[i] - h * q[i];
+        }
+        forces(xp, fp);
+        forces(xm, fm);
+        double qKq = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            const Vector3d Kq = (fp[i] - fm[i]) / (2 * h);
+            qKq += q[i].dot(Kq);
+            q[i] = is_rim_[i] ? Vector3d::Zero() : Vector3d(Kq * inv_m_[i]);
+        }
+        const double previous = lambda;
+        lambda = qKq;  // q is M-normalised
+        if (it > 30 && std::abs(lambda - previous) < 1e-6 * lambda) break;
+    }
+    if (!(lambda > 0)) throw std::runtime_error(p_.name + ": the stable step estimate failed");
+    return 2.0 / std::sqrt(lambda);
+}
+
+void FeTyre::exciteHighestMode(double speed) {
+    double qmax = 0;
+    for (const Vector3d& q : mode_) qmax = std::max(qmax, q.norm());
+    for (std::size_t i = 0; i < v_.size(); ++i) {
+        if (is_rim_[i]) continue;
+        v_[i] = speed / qmax * mode_[i];
+        v_half_[i] = v_[i];
+    }
+}
+
+void FeTyre::updateStableStep() {
+    dt_crit_ = estimateCriticalStep();
+    dt_ = p_.step_safety * dt_crit_;
+}
+
+double FeTyre::rubberElementStep() const { return hex_.stableTimeStep(x_, p_.rubber_damping); }
+double FeTyre::fabricElementStep() const { return membrane_.stableTimeStep(x_); }
+
+double FeTyre::freeMass() const {
+    double s = 0;
+    for (std::size_t i = 0; i < m_.size(); ++i)
+        if (!is_rim_[i]) s += m_[i];
+    return s;
+}
+
+double FeTyre::freeSpinInertia() const {
+    double s = 0;
+    for (std::size_t i = 0; i < m_.size(); ++i)
+        if (!is_rim_[i]) s += m_[i] * (X_W_[i].x() * X_W_[i].x() + X_W_[i].y() * X_W_[i].y());
+    return s;
+}
+
+double FeTyre::inflatedRadius() const {
+    double r = 0;
+    const Vector3d axle = rim_.R.col(2);
+    for (int i : mesh_.tread_nodes) {
+        const Vector3d d = x_[i] - rim_.p;
+        r = std::max(r, (d - d.dot(axle) * axle).norm());
+    }
+    return r;
+}
+
+void FeTyre::prescribeRim(const RigidMotion& m) {
+    rim_ = m;
+    for (int i : mesh_.rim_nodes) {
+        x_[i] = m.R * X_W_[i] + m.p;
+        v_[i] = m.v + m.w.cross(x_[i] - m.p);
+    }
+}
+
+Vector3d FeTyre::rimForce(int i) const { return f_ext_[i] - f_int_[i] - f_damp_[i]; }
+
+void FeTyre::evaluateForces(double dt) {
+    const std::size_t n = x_.size();
+    std::fill(f_int_.begin(), f_int_.end(), Vector3d::Zero());
+    std::fill(f_ext_.begin(), f_ext_.end(), Vector3d::Zero());
+    const Hex8ForceResult r = hex_.accumulateInternalForces(x_, f_int_);
+    strain_energy_ = r.strain_energy + membrane_.addInternalForces(x_, f_int_);
+    status_.min_det_F = r.min_det_F;
+    if (r.min_det_F <= 0.0) {
+        std::ostringstream m;
+        m << p_.name << ": rubber element " << r.min_det_F_element << " inverted (det F = " << r.min_det_F
+          << ") at t = " << status_.time << " s";
+        throw std::runtime_error(m.str());
+    }
+    std::fill(f_damp_.begin(), f_damp_.end(), Vector3d::Zero());
+    if (p_.rubber_damping > 0) {
+        hex_.accumulateDampingForces(x_, v_half_, p_.rubber_damping, f_damp_);
+    }
+    if (relax_damping_ > 0)
+        for (std::size_t i = 0; i < n; ++i)
+            if (!is_rim_[i]) f_damp_[i] += relax_damping_ * m_[i] * v_half_[i];
+    const GasCavityState g = gas_->addPressureForces(x_, f_ext_);
+    status_.pressure = g.pressure;
+    status_.volume = g.volume;
+    const DeckContactReport c = contact_ ? contact_->step(dt, x_, v_half_, m_, f_ext_) : DeckContactReport{};
+    status_.deck_load = c.normal_load;
+    status_.nodes_in_contact = c.nodes_in_contact;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!is_rim_[i]) a_[i] = (f_ext_[i] - f_int_[i] - f_damp_[i]) * inv_m_[i];
+}
+
+void FeTyre::substep(double dt, const RigidMotion& rim_end) {
+    const std::size_t n = x_.size();
+    // Rim work: the rim's force on the tyre (−F_i) over the bead nodes' path,
+    // trapezoid over the step.
+    double work = 0;
+    for (int i : mesh_.rim_nodes) work -= 0.5 * rimForce(i).dot(rim_end.R * X_W_[i] + rim_end.p - x_[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+        if (is_rim_[i]) continue;
+        v_half_[i] = v_[i] + 0.5 * dt * a_[i];
+        x_[i] += dt * v_half_[i];
+    }
+    const std::vector<Vector3d> rim_before = [&] {
+        std::vector<Vector3d> b;
+        b.reserve(mesh_.rim_nodes.size());
+        for (int i : mesh_.rim_nodes) b.push_back(x_[i]);
+        return b;
+    }();
+    prescribeRim(rim_end);
+    for (std::size_t k = 0; k < mesh_.rim_nodes.size(); ++k) {
+        const int i = mesh_.rim_nodes[k];
+        v_half_[i] = (x_[i] - rim_before[k]) / dt;
+    }
+    status_.time += dt;
+    evaluateForces(dt);
+    double damping_power = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (is_rim_[i]) continue;
+        damping_power += f_damp_[i].dot(v_half_[i]);
+        v_[i] = v_half_[i] + 0.5 * dt * a_[i];
+    }
+    damping_dissipation_ += damping_power * dt;
+    for (std::size_t k = 0; k < mesh_.rim_nodes.size(); ++k) {
+        const int i = mesh_.rim_nodes[k];
+        work -= 0.5 * rimForce(i).dot(x_[i] - rim_before[k]);
+    }
+    rim_work_ += work;
+    // Unstable growth shows first in the speeds: far beyond anything a tyre
+    // on a deck reaches (the wheel's rim speed is below 150 m/s).
+    double vmax = 0;
+    for (std::size_t i = 0; i < n; ++i) vmax = std::max(vmax, v_[i].squaredNorm());
+    if (!(vmax < 1e6)) {
+        std::ostringstream m;
+        m << p_.name << ": the FE solution diverged (node speed " << std::sqrt(vmax) << " m/s) at t = " << status_.time
+          << " s: the step is unstable";
+        throw std::runtime_error(m.str());
+    }
+}
+
+Wrench FeTyre::advance(double H, const RigidMotion& m0, const RigidMotion& m1) {
+    const int steps = std::max(1, static_cast<int>(std::ceil(H / dt_ - 1e-9)));
+    const double h = H / steps;
+    Wrench mean;
+    for (int k = 1; k <= steps; ++k) {
+        const RigidMotion m = interpolate(m0, m1, H, double(k) / steps);
+        substep(h, m);
+        for (int i : mesh_.rim_nodes) {
+            const Vector3d F = rimForce(i);
+            mean.force += F;
+            mean.moment += (x_[i] - m.p).cross(F);
+        }
+    }
+    mean.force /= steps;
+    mean.moment /= steps;
+    return mean;
+}
+
+void FeTyre::moveRigidly(const RigidMotion& at) {
+    // x = R_new·R_oldᵀ·(x − p_old) + p_new for every node, at rest.
+    const Matrix3d dR = at.R * rim_.R.transpose();
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+        x_[i] = dR * (x_[i] - rim_.p) + at.p;
+        v_[i] = at.v + at.w.cross(x_[i] - at.p);
+        v_half_[i] = v_[i];
+    }
+    rim_ = at;
+    evaluateForces(dt_);
+}
+
+void FeTyre::relaxAtRest(double max_duration) {
+    // Mass-proportional damping near the critical value of the tyre's lowest
+    // modes (a few hundred rad/s): the fastest way to rest.
+    relax_damping_ = 400.0;
+    RigidMotion held = rim_;
+    held.v.setZero();
+    held.w.setZero();
+    double t = 0;
+    const double t0 = status_.time;
+    while (t < max_duration) {
+        substep(dt_, held);
+        t += dt_;
+        const FeTyreEnergies e = energies();
+        if (t > 2e-3 && e.kinetic < 1e-10 * std::max(e.strain, 1.0)) break;
+    }
+    relax_damping_ = 0;
+    status_.time = t0;
+    for (std::size_t i = 0; i < v_.size(); ++i) {
+        v_[i].setZero();
+        v_half_[i].setZero();
+    }
+    evaluateForces(dt_);
+}
+
+void FeTyre::inflate() {
+    // The stiffness grows as the tyre takes up the pressure (the estimate at
+    // the unloaded reference is about 10 % too long for the inflated tyre):
+    // inflate at half the step, then estimate again in the inflated state.
+    const double dt_full = dt_;
+    dt_ = 0.5 * dt_crit_;
+    GasCavityParams g = gas_->params();
+    g.initial_pressure = p_.inflation_pressure + p_.ambient_pressure;
+    for (int pass = 0; pass < 6; ++pass) {
+        const double V0 = gas_->volume(x_);
+        relaxAtRest(0.3);
+        const double V1 = gas_->volume(x_);
+        // Re-charge: the inflation pressure is the pressure of the inflated tyre.
+        gas_.emplace(mesh_.inner_quads, mesh_.rim_quads, x_, g);
+        if (std::abs(V1 - V0) < 1e-5 * V1) break;
+    }
+    relaxAtRest(0.3);
+    dt_ = dt_full;
+    updateStableStep();
+}
+
+double FeTyre::pressTo(double height, double speed) {
+    // Clear of the deck: move rigidly down to 1 mm above it first.
+    double gap = std::numeric_limits<double>::infinity();
+    for (int i : mesh_.tread_nodes) gap = std::min(gap, x_[i].z() - p_.deck.height(x_[i].x()));
+    const double free_drop = std::min(gap - 1e-3, rim_.p.z() - height);
+    if (free_drop > 0) {
+        RigidMotion down = rim_;
+        down.p.z() -= free_drop;
+        moveRigidly(down);
+    }
+    RigidMotion m = rim_;
+    m.w.setZero();
+    const double dz = height - rim_.p.z();
+    const double sign = dz < 0 ? -1.0 : 1.0;
+    m.v = Vector3d(0, 0, sign * speed);
+    // Damped while it moves, so that it stays near equilibrium.
+    relax_damping_ = 400.0;
+    const double z_end = height;
+    while ((rim_.p.z() - z_end) * sign < 0) {
+        RigidMotion next = m;
+        next.p = rim_.p + Vector3d(0, 0, sign * std::min(speed * dt_, std::abs(z_end - rim_.p.z())));
+        substep(dt_, next);
+    }
+    relax_damping_ = 0;
+    RigidMotion held = rim_;
+    held.v.setZero();
+    prescribeRim(held);
+    relaxAtRest(0.3);
+    return status_.deck_load;
+}
+
+FeTyreEnergies FeTyre::energies() const {
+    FeTyreEnergies e;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+        if (is_rim_[i]) continue;
+        e.kinetic += 0.5 * m_[i] * v_[i].squaredNorm();
+        e.kinetic_leapfrog += 0.5 * m_[i] * (v_[i].squaredNorm() - 0.25 * dt_ * dt_ * a_[i].squaredNorm());
+    }
+    e.strain = strain_energy_;
+    e.gas = gas_->potentialEnergy(status_.volume);
+    e.contact = contact_ ? contact_->elasticEnergy() : 0.0;
+    e.dissipated = damping_dissipation_ + (contact_ ? contact_->dissipatedEnergy() : 0.0);
+    e.rim_work = rim_work_;
+    return e;
+}
+
+}  // namespace catapult::fe

@@ -1,0 +1,186 @@
+#pragma once
+/// One finite-element tyre: the rubber (hexahedra, Eq. 23), the fabric layer
+/// (membranes on the rubber's inner nodes), the gas (Eq. 22) and the tread's
+/// contact with the deck (Eqs. 6–17), integrated by the explicit central
+/// difference of notes.md (velocity Verlet, Eq. 3) with lumped mass.
+///
+/// The bead nodes (TyreMesh::rim_nodes) follow the wheel rigidly: their
+/// motion is prescribed from the wheel's pose, and the force the tyre puts on
+/// each of them, F_i = f_ext,i − f_int,i (their own inertia belongs to the
+/// wheel body), is summed into the wrench on the wheel. advance() sub-cycles
+/// over a macro step H of the multibody model with the rim moving from one
+/// pose to the next, and returns the mean wrench over the step.
+///
+/// Stable step: the largest eigenvalue λ_max of M⁻¹K of the assembled free
+/// nodes (rubber, fabric and gas together, the bead nodes held), by power
+/// iteration on finite differences of the internal forces; Δt_crit = 2/√λ_max,
+/// and the step is safety·Δt_crit. Eq. 5 element by element (L/c per block)
+/// is reported beside it: with the fabric sharing the rubber's nodes, the
+/// fabric's own wave speed (over its own density) is far too pessimistic.
+///
+/// Frames: the tyre is built in the wheel frame W (axle +z, origin at the
+/// wheel centre) and lives in the deck frame G; SI units.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "subsystems/deck_surface.h"
+#include "subsystems/fe/deck_contact.h"
+#include "subsystems/fe/gas_cavity.h"
+#include "subsystems/fe/hex8.h"
+#include "subsystems/fe/membrane.h"
+#include "subsystems/fe/mooney_rivlin.h"
+#include "subsystems/fe/tyre_mesh.h"
+
+namespace catapult::fe {
+
+struct FeTyreParams {
+    std::string name = "tyre";           ///< for messages ("gear nose tyre 1")
+    TyreGeometry geometry;
+    MooneyRivlinParams rubber;
+    double rubber_damping = 0.0;         ///< stiffness-proportional β, s
+    MembraneMaterial fabric;
+    double inflation_pressure = 2.4e6;   ///< gauge, in the inflated, unloaded tyre, Pa
+    double ambient_pressure = 101325.0;  ///< Pa
+    DeckSurface deck;
+    double friction = 0.8;               ///< tread–deck μ
+    double penalty_scale = 0.1;          ///< n of Eq. 13
+    double stiffening = 1.0;             ///< ε of Eq. 11
+    double contact_thickness = 5e-3;     ///< H_cont of Eq. 11, m
+    double contact_damping = 0.1;        ///< ξ of Eq. 12
+    double step_safety = 0.9;            ///< FE step over the critical step
+};
+
+/// Pose and velocity of the wheel frame W in G.
+struct RigidMotion {
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  ///< R_GW
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();      ///< wheel centre, m
+    Eigen::Vector3d v = Eigen::Vector3d::Zero();      ///< centre velocity, m/s
+    Eigen::Vector3d w = Eigen::Vector3d::Zero();      ///< angular velocity, rad/s
+};
+
+/// Force and moment (about the wheel centre) of the tyre on the wheel, G axes.
+struct Wrench {
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();   ///< N
+    Eigen::Vector3d moment = Eigen::Vector3d::Zero();  ///< N·m
+};
+
+struct FeTyreEnergies {
+    double kinetic = 0;        ///< free nodes, J
+    /// ½Σm·v₋·v₊ with the half-step speeds v± = v ± ½Δt·a: the kinetic part
+    /// of the energy the central difference conserves exactly for a linear
+    /// system (the plain kinetic energy swings by (ωΔt)²/4 of itself in
+    /// the stiffest modes near the stable step).
+    double kinetic_leapfrog = 0;
+    double strain = 0;         ///< rubber and fabric, J
+    double gas = 0;            ///< the gas's potential P·V/(γ−1) + P_amb·V, J
+    double contact = 0;        ///< penalty springs, J
+    double dissipated = 0;     ///< contact damping and slip, rubber damping, J
+    double rim_work = 0;       ///< work of the rim on the tyre, J
+    double total() const { return kinetic + strain + gas + contact; }
+};
+
+/// What the last step saw.
+struct FeTyreStatus {
+    double time = 0;
+    double deck_load = 0;      ///< Σ normal contact forces, N
+    int nodes_in_contact = 0;
+    double pressure = 0;       ///< gas, absolute, Pa
+    double volume = 0;         ///< gas, m³
+    double min_det_F = 1;      ///< smallest det F in the rubber
+};
+
+/// Copyable: an inflated tyre can be copied to the other wheels of its size.
+class FeTyre final {
+public:
+    /// Builds the mesh, the blocks, the gas (at the inflation pressure in the
+    /// reference shape; see inflate()) and the contact, placed at `at`.
+    /// Throws std::invalid_argument naming the tyre and the attribute for a
+    /// geometry that cannot be meshed or an invalid material.
+    FeTyre(const FeTyreParams& p, const RigidMotion& at);
+
+    /// Inflate with the rim held at its pose: damped relaxation until the gas
+    /// is at the inflation pressure and the tyre at rest (the gas is re-charged
+    /// to the inflation pressure between passes).
+    void inflate();
+
+    /// Quasi-static: move the held, non-spinning rim straight down (or up) at
+    /// `speed` to axle height `height` above the flat deck, then relax
+    /// (damped) at rest; returns the deck load then (N). For the static
+    /// load–deflection curve (calibration) and the hook-up.
+    double pressTo(double height, double speed = 0.2);
+
+    /// Advance by H with the rim moving from m0 (now) to m1 (at t + H), the
+    /// pose interpolated (cubic Hermite in position, constant-rate rotation).
+    /// Returns the mean wrench of the tyre on the wheel over the step.
+    /// Throws std::runtime_error naming the tyre, the element and the time if
+    /// an element inverts or the step goes unstable.
+    Wrench advance(double H, const RigidMotion& m0, const RigidMotion& m1);
+
+    /// Holds the tyre at rest in its current shape with the rim at `at`
+    /// (a rigid move of the whole tyre), keeping its deformation.
+    void moveRigidly(const RigidMotion& at);
+
+    /// Re-estimate the critical step in the current state (the stiffness
+    /// grows with inflation and load); warm-started from the last mode.
+    void updateStableStep();
+    double step() const { return dt_; }
+    /// Use `fraction` of the critical step from now on (tests of stability).
+    void setStepFraction(double fraction) { dt_ = fraction * dt_crit_; }
+    /// Free nodes' velocities: `speed` times the highest mode found by the
+    /// stable-step estimate, scaled to that largest nodal speed (a free
+    /// vibration of the stiffest mode, for stability tests).
+    void exciteHighestMode(double speed);
+    double criticalStep() const { return dt_crit_; }
+    /// Eq. 5 estimates, L_min/c, for the rubber and the fabric alone, s.
+    double rubberElementStep() const;
+    double fabricElementStep() const;
+
+    /// Mass of the free (non-bead) nodes, kg, and their moment of inertia
+    /// about the axle, kg·m² (the wheel body carries the rest).
+    double freeMass() const;
+    double freeSpinInertia() const;
+
+    FeTyreEnergies energies() const;
+    const FeTyreStatus& status() const { return status_; }
+    const TyreMesh& mesh() const { return mesh_; }
+    const std::vector<Eigen::Vector3d>& positions() const { return x_; }
+    const std::vector<Eigen::Vector3d>& velocities() const { return v_; }
+    const FeTyreParams& params() const { return p_; }
+    double time() const { return status_.time; }
+    void setTime(double t) { status_.time = t; }
+    /// Unloaded outer radius after inflation (largest distance of a tread
+    /// node from the axle), m.
+    double inflatedRadius() const;
+
+private:
+    void evaluateForces(double dt);            // f_int, f_ext, accelerations at x_
+    void prescribeRim(const RigidMotion& m);   // bead nodes to the rigid motion
+    double estimateCriticalStep();
+    void relaxAtRest(double max_duration);  // damped, rim held, until at rest
+    void substep(double dt, const RigidMotion& rim_end);
+    Eigen::Vector3d rimForce(int i) const;
+
+    FeTyreParams p_;
+    TyreMesh mesh_;
+    MooneyRivlin rubber_;
+    Hex8Block hex_;
+    MembraneBlock membrane_;
+    std::optional<GasCavity> gas_;         // rebuilt when the gas is re-charged
+    std::optional<DeckContact> contact_;   // sized for the step, so built after it
+    std::vector<char> is_rim_;
+    std::vector<Eigen::Vector3d> X_W_;         // reference positions, wheel frame
+    std::vector<Eigen::Vector3d> x_, v_, a_, v_half_, f_int_, f_ext_, f_damp_;
+    std::vector<double> m_, inv_m_;
+    std::vector<Eigen::Vector3d> mode_;        // highest mode, power iteration's warm start
+    double dt_ = 0, dt_crit_ = 0;
+    double strain_energy_ = 0, damping_dissipation_ = 0, rim_work_ = 0;
+    double relax_damping_ = 0;                 // mass-proportional, 1/s (pre-launch only)
+    FeTyreStatus status_;
+    RigidMotion rim_;                          // the rim's current motion
+};
+
+}  // namespace catapult::fe

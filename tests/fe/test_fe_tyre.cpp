@@ -1,0 +1,133 @@
+// Verification: one finite-element tyre assembled from the engine's pieces:
+// inflation, the stable step, and the static load-deflection curve with its
+// mesh convergence.
+#include <cmath>
+#include <memory>
+
+#include <gtest/gtest.h>
+
+#include "subsystems/fe/fe_tyre.h"
+
+namespace catapult::fe {
+namespace {
+
+// The nose tyre of the default model (22x6.6-10, 2.4 MPa), axle along the
+// deck's y, 0.4 m above the deck.
+FeTyreParams noseTyre(int around = 48, int across = 16) {
+    FeTyreParams p;
+    p.name = "nose tyre";
+    p.geometry.elements_around = around;
+    p.geometry.elements_across = across;
+    return p;
+}
+
+RigidMotion above(double height) {
+    RigidMotion m;
+    m.R = Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();  // W z -> G y
+    m.p = Eigen::Vector3d(0, 0, height);
+    return m;
+}
+
+class InflatedTyre : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        tyre_ = new FeTyre(noseTyre(), above(0.4));
+        tyre_->inflate();
+    }
+    static void TearDownTestSuite() { delete tyre_; }
+    static FeTyre* tyre_;
+};
+FeTyre* InflatedTyre::tyre_ = nullptr;
+
+TEST_F(InflatedTyre, HoldsTheInflationPressureAndGrowsALittle) {
+    const FeTyreParams& p = tyre_->params();
+    // The gas is re-charged to the inflation pressure in the inflated shape.
+    EXPECT_NEAR(tyre_->status().pressure - p.ambient_pressure, p.inflation_pressure, 1e-3 * p.inflation_pressure);
+    const double R = tyre_->inflatedRadius();
+    EXPECT_GT(R, p.geometry.outer_radius) << "the pressure stretches the crown";
+    EXPECT_LT(R, 1.05 * p.geometry.outer_radius) << "the fabric keeps the growth to a few per cent";
+    EXPECT_EQ(tyre_->status().nodes_in_contact, 0);
+}
+
+TEST_F(InflatedTyre, AtRestTheRimCarriesNoNetForce) {
+    FeTyre t = *tyre_;
+    const RigidMotion m = above(0.4);
+    const Wrench w = t.advance(10 * t.step(), m, m);
+    // The gas pushes the beads apart and the rim seat out, but it balances:
+    // net force below 1e-4 of the gas load on one bead (P times its area).
+    const double bead_load = t.status().pressure * 0.05 * 0.1;
+    EXPECT_LT(w.force.norm(), 1e-4 * bead_load) << w.force.transpose();
+}
+
+// The leapfrog energy (strain + gas + ½Σm·v₋·v₊) of a free vibration.
+double vibrationEnergy(const FeTyre& t, double rest) {
+    const FeTyreEnergies e = t.energies();
+    return e.strain + e.gas + e.kinetic_leapfrog - rest;
+}
+
+TEST_F(InflatedTyre, StableStepSeparatesStableFromUnstable) {
+    const FeTyreEnergies e = tyre_->energies();
+    const double rest = e.strain + e.gas;
+    const RigidMotion m = above(0.4);
+    const double period = M_PI * tyre_->criticalStep();  // 2π/ω_max with ω_max = 2/Δt_crit
+    {
+        // The stiffest mode, undamped, at 0.9 of the estimate: its energy is
+        // kept over 1000 of its periods.
+        FeTyre t = *tyre_;
+        t.setStepFraction(0.9);
+        t.exciteHighestMode(0.1);
+        t.advance(t.step(), m, m);
+        const double E0 = vibrationEnergy(t, rest);
+        const int n = static_cast<int>(std::ceil(1000 * period / t.step()));
+        for (int i = 0; i < n; ++i) t.advance(t.step(), m, m);
+        const double E1 = vibrationEnergy(t, rest);
+        EXPECT_GT(E0, 0.0);
+        EXPECT_NEAR(E1, E0, 5e-3 * E0) << "0.5 %: the issue's bound over 1000 periods";
+    }
+    {
+        // At 1.2 of it the stiffest mode grows and the run stops.
+        FeTyre t = *tyre_;
+        t.setStepFraction(1.2);
+        t.exciteHighestMode(0.1);
+        EXPECT_THROW(
+            {
+                for (int i = 0; i < 20000; ++i) t.advance(t.step(), m, m);
+            },
+            std::runtime_error);
+    }
+}
+
+// Load at a deflection of `fraction` of the section height (R − r_rim), on a
+// copy of an inflated tyre, pressed from above.
+double loadAt(const FeTyre& inflated, double fraction) {
+    FeTyre t = inflated;
+    const TyreGeometry& g = t.params().geometry;
+    return t.pressTo(t.inflatedRadius() - fraction * (g.outer_radius - g.rim_radius));
+}
+
+TEST_F(InflatedTyre, LoadGrowsWithDeflectionAndStiffens) {
+    const double F10 = loadAt(*tyre_, 0.10), F20 = loadAt(*tyre_, 0.20), F30 = loadAt(*tyre_, 0.30);
+    EXPECT_GT(F10, 0.0);
+    EXPECT_GT(F20, F10);
+    EXPECT_GT(F30, F20);
+    // A pneumatic tyre stiffens as its footprint grows: the second 10 % of
+    // deflection adds more load than the first.
+    EXPECT_GT(F30 - F20, F20 - F10);
+}
+
+TEST(FeTyreMesh, TheTwoFinestMeshesAgreeAtRatedDeflection) {
+    // Rated deflection of an aircraft tyre: about a third of its section
+    // height (32 % here). The load converges mostly with the elements around
+    // (48 x 16: 66.8 kN, 72 x 16: 68.9 kN, 96 x 24: 69.9 kN; across matters
+    // less than 1 %): the model's mesh is 72 x 16, checked against 96 x 24.
+    auto load = [](int around, int across) {
+        FeTyre t(noseTyre(around, across), above(0.4));
+        t.inflate();
+        return loadAt(t, 0.32);
+    };
+    const double coarse = load(72, 16), fine = load(96, 24);
+    EXPECT_NEAR(coarse, fine, 0.03 * fine) << "3 %: the issue's bound";
+}
+
+}  // namespace
+}  // namespace catapult::fe
