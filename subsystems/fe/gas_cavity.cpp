@@ -19,19 +19,48 @@ void requireParameter(bool ok, const char* name, double value, const char* allow
     }
 }
 
-// g_a = ∫ N_a·n dA of one bilinear face (see the header), written into g.
-void faceLoadVectors(const Eigen::Vector3d& x1, const Eigen::Vector3d& x2, const Eigen::Vector3d& x3,
-                     const Eigen::Vector3d& x4, Eigen::Vector3d g[4]) {
-    const Eigen::Vector3d b = x2 - x1;
-    const Eigen::Vector3d c = x4 - x1;
-    const Eigen::Vector3d d = x1 - x2 + x3 - x4;
-    const Eigen::Vector3d bc = 0.25 * b.cross(c);
-    const Eigen::Vector3d bd = b.cross(d) / 12.0;
-    const Eigen::Vector3d dc = d.cross(c) / 12.0;
-    g[0] = bc + bd + dc;
-    g[1] = bc + 2.0 * bd + dc;
-    g[2] = bc + 2.0 * bd + 2.0 * dc;
-    g[3] = bc + bd + 2.0 * dc;
+// 6V's share of the faces (see volumeTimesSix in the header):
+// (x₁ − o)·(p×q) − ½·p·(b×c) = p·(q×(x₁ − o) − ½·b×c).
+double faceVolumesTimesSix(const std::vector<std::array<int, 4>>& faces, const Eigen::Vector3d* xp,
+                           const Eigen::Vector3d& o) {
+    double six_v = 0.0;
+    for (const std::array<int, 4>& q : faces) {
+        const Eigen::Vector3d& x1 = xp[q[0]];
+        const Eigen::Vector3d& x2 = xp[q[1]];
+        const Eigen::Vector3d& x4 = xp[q[3]];
+        const Eigen::Vector3d p = xp[q[2]] - x1;
+        six_v += p.dot((x4 - x2).cross(x1 - o) - 0.5 * (x2 - x1).cross(x4 - x1));
+    }
+    return six_v;
+}
+
+// Adds s12·12·g_a of every face into out and returns Σ (u + v) over the
+// faces (with kSumArea; twice their vector area, m²). Face geometry from x₁:
+// the edges b = x₂ − x₁, c = x₄ − x₁ and the diagonal p = x₃ − x₁ (so
+// d = x₁ − x₂ + x₃ − x₄ = p − b − c). With u = b×p, v = p×c, w = b×c (twice
+// the vector areas of the triangles 123, 134, 124) the header's
+// g_a = ¼·b×c + α_a·b×d + β_a·d×c become
+//   g₁ = (u + v + w)/12,  g₂ = (2u + v)/12,  g₃ = (2u + 2v − w)/12,  g₄ = (u + 2v)/12:
+// three cross products instead of the three of b, c, d plus their weighted
+// sums. Σ_a g_a = (u + v)/2 = ½·p×q, the face's vector area.
+// Takes raw pointers: through the vectors, every store into out would make
+// the compiler reload both data pointers.
+template <bool kSumArea>
+Eigen::Vector3d scatterFaceGradients(const std::vector<std::array<int, 4>>& faces, const Eigen::Vector3d* xp,
+                                     double s12, Eigen::Vector3d* op) {
+    Eigen::Vector3d area2 = Eigen::Vector3d::Zero();
+    for (const std::array<int, 4>& q : faces) {
+        const Eigen::Vector3d& x1 = xp[q[0]];
+        const Eigen::Vector3d b = xp[q[1]] - x1, c = xp[q[3]] - x1, p = xp[q[2]] - x1;
+        const Eigen::Vector3d u = b.cross(p), v = p.cross(c), w = b.cross(c);
+        const Eigen::Vector3d uv = u + v;
+        op[q[0]] += s12 * (uv + w);
+        op[q[1]] += s12 * (uv + u);
+        op[q[2]] += s12 * (2.0 * uv - w);
+        op[q[3]] += s12 * (uv + v);
+        if (kSumArea) area2 += uv;
+    }
+    return area2;
 }
 
 }  // namespace
@@ -101,33 +130,23 @@ Eigen::Vector3d GasCavity::origin(const std::vector<Eigen::Vector3d>& x) const {
     return o / static_cast<double>(surface_nodes_.size());
 }
 
-double GasCavity::accumulate(const std::vector<Quad>& faces, const std::vector<Eigen::Vector3d>& x,
-                             const Eigen::Vector3d& o, double scale, std::vector<Eigen::Vector3d>* out,
-                             Eigen::Vector3d& sum_g) const {
-    double flux = 0.0;
-    sum_g.setZero();
-    Eigen::Vector3d g[4];
-    for (const Quad& q : faces) {
-        const Eigen::Vector3d x1 = x[q[0]] - o, x2 = x[q[1]] - o, x3 = x[q[2]] - o, x4 = x[q[3]] - o;
-        faceLoadVectors(x1, x2, x3, x4, g);
-        flux += x1.dot(g[0]) + x2.dot(g[1]) + x3.dot(g[2]) + x4.dot(g[3]);
-        sum_g += g[0] + g[1] + g[2] + g[3];
-        if (out) {
-            for (int a = 0; a < 4; ++a) (*out)[q[a]] += scale * g[a];
-        }
-    }
-    return flux;
+double GasCavity::volumeTimesSix(const std::vector<Eigen::Vector3d>& x) const {
+    const Eigen::Vector3d o = origin(x);
+    return faceVolumesTimesSix(wall_, x.data(), o) + faceVolumesTimesSix(rim_, x.data(), o);
+}
+
+Eigen::Vector3d GasCavity::addScaledGradient(const std::vector<Eigen::Vector3d>& x, double scale,
+                                             std::vector<Eigen::Vector3d>& out) const {
+    const double s12 = scale / 12.0;
+    scatterFaceGradients<false>(wall_, x.data(), s12, out.data());
+    return 0.5 * scatterFaceGradients<true>(rim_, x.data(), s12, out.data());
 }
 
 double GasCavity::volume(const std::vector<Eigen::Vector3d>& x) const {
     if (x.size() != num_nodes_) {
         throw std::invalid_argument("GasCavity::volume: x needs " + std::to_string(num_nodes_) + " nodes");
     }
-    const Eigen::Vector3d o = origin(x);
-    Eigen::Vector3d sum_g;
-    double flux = accumulate(wall_, x, o, 0.0, nullptr, sum_g);
-    flux += accumulate(rim_, x, o, 0.0, nullptr, sum_g);
-    return flux / 3.0;
+    return volumeTimesSix(x) / 6.0;
 }
 
 double GasCavity::addVolumeGradient(const std::vector<Eigen::Vector3d>& x,
@@ -136,11 +155,8 @@ double GasCavity::addVolumeGradient(const std::vector<Eigen::Vector3d>& x,
         throw std::invalid_argument("GasCavity::addVolumeGradient: x and dVdx need " + std::to_string(num_nodes_) +
                                     " nodes");
     }
-    const Eigen::Vector3d o = origin(x);
-    Eigen::Vector3d sum_g;
-    double flux = accumulate(wall_, x, o, 1.0, &dVdx, sum_g);
-    flux += accumulate(rim_, x, o, 1.0, &dVdx, sum_g);
-    return flux / 3.0;
+    addScaledGradient(x, 1.0, dVdx);
+    return volumeTimesSix(x) / 6.0;
 }
 
 GasCavityState GasCavity::addPressureForces(const std::vector<Eigen::Vector3d>& x,
@@ -149,21 +165,19 @@ GasCavityState GasCavity::addPressureForces(const std::vector<Eigen::Vector3d>& 
         throw std::invalid_argument("GasCavity::addPressureForces: x and f_ext need " + std::to_string(num_nodes_) +
                                     " nodes");
     }
-    // The loads need P, which needs V: a first pass for V, a second that
-    // scatters (P − P_amb)·g_a. Both passes are cheap beside the elements.
+    // The loads need P, which needs V: a first pass for V (two cross products
+    // a face), a second that scatters (P − P_amb)·g_a (three). Keeping the
+    // unscaled g_a between the passes would need scratch storage, which a
+    // const method shared between threads cannot own.
     GasCavityState s;
-    s.volume = volume(x);
+    s.volume = volumeTimesSix(x) / 6.0;
     if (!(s.volume > 0.0)) {
         throw std::runtime_error("GasCavity: the enclosed volume is " + std::to_string(s.volume) +
                                  " m^3: the cavity has collapsed or turned inside out");
     }
     s.pressure = pressure(s.volume);
     const double dp = s.pressure - p_.ambient_pressure;
-    const Eigen::Vector3d o = origin(x);
-    Eigen::Vector3d sum_g;
-    accumulate(wall_, x, o, dp, &f_ext, sum_g);
-    accumulate(rim_, x, o, dp, &f_ext, sum_g);
-    s.rim_force = dp * sum_g;
+    s.rim_force = dp * addScaledGradient(x, dp, f_ext);
     return s;
 }
 

@@ -90,11 +90,15 @@ public:
     const std::vector<Quad>& rimFaces() const { return rim_; }
 
 private:
-    // Adds scale·g_a of every face into out (if scale ≠ 0) and returns
-    // Σ (x_a − o)·g_a over the faces, and the faces' Σ g_a in sum_g.
-    double accumulate(const std::vector<Quad>& faces, const std::vector<Eigen::Vector3d>& x,
-                      const Eigen::Vector3d& o, double scale, std::vector<Eigen::Vector3d>* out,
-                      Eigen::Vector3d& sum_g) const;
+    // 6V = Σ_faces (x₁ − o)·(p×q) − ½·p·((x₂ − x₁)×(x₄ − x₁)), p and q the
+    // diagonals x₃ − x₁, x₄ − x₂: twice the header's face flux Σ_a (x_a − o)·g_a
+    // with the triple products that vanish taken out (two cross products a
+    // face instead of the three of g_a and four dot products).
+    double volumeTimesSix(const std::vector<Eigen::Vector3d>& x) const;
+    // Adds scale·g_a of every face into out and returns Σ g_a over the rim
+    // faces (m²).
+    Eigen::Vector3d addScaledGradient(const std::vector<Eigen::Vector3d>& x, double scale,
+                                      std::vector<Eigen::Vector3d>& out) const;
     Eigen::Vector3d origin(const std::vector<Eigen::Vector3d>& x) const;
 
     std::vector<Quad> wall_;

@@ -52,7 +52,8 @@ struct MembraneMaterial {
 };
 
 /// A block of quadrilateral membrane elements sharing one material, stored
-/// as arrays (connectivity, reference gradients and areas per Gauss point).
+/// as arrays (connectivity, per-element reference metric and stiffness at the
+/// Gauss points, areas per Gauss point).
 class MembraneBlock final {
 public:
     using Quad = std::array<int, 4>;
@@ -101,6 +102,25 @@ public:
                       Eigen::Vector3d& strain, Eigen::Vector3d& stress) const;
 
 private:
+    // What one element needs in addInternalForces, in one record so that an
+    // element's data is one contiguous read. With b₁ = Σ ξ_a·x_a,
+    // b₂ = Σ η_a·x_a, b₃ = Σ ξ_a·η_a·x_a (four times the bilinear map's
+    // coefficients) the tangents at a Gauss point are x_ξ = (b₁ + η·b₃)/4,
+    // x_η = (b₂ + ξ·b₃)/4, so the whole element's strain follows from the six
+    // dot products b_i·b_j minus their reference values, and the forces from
+    // a symmetric 3×3 combination of the b_i. The isotropic law, written in
+    // the convected (ξ, η) coordinates, does not need the local frame: per
+    // Gauss point (lanes of the arrays) it is the symmetric 3×3 matrix
+    // t·dA·Tᵀ·C·T, T mapping the convected strain to the local one, scaled
+    // by 1/512 to absorb the factors 4 of the b_i.
+    struct ElementKernel {
+        Eigen::Array4d k11, k22, k33, k12, k13, k23;
+        double ref_dot[6];  // B_i·B_j at the reference: 11, 22, 33, 12, 13, 23
+    };
+
+    template <bool kForces>
+    double evaluate(const Eigen::Vector3d* x, Eigen::Vector3d* f) const;
+
     std::vector<Quad> quads_;
     std::size_t num_nodes_ = 0;
     MembraneMaterial mat_;
@@ -108,9 +128,10 @@ private:
     double c12_ = 0;   // ν·E_Y/(1−ν²)
     double c33_ = 0;   // E_Y/(2(1+ν)) = G, on the tensor shear E₁₂ doubled: S₁₂ = 2G·E₁₂
     double wave_speed_ = 0;
-    // Per element and Gauss point (index 4e + g): ∂N_a/∂s (4×2) and the
-    // Gauss weight times det J (m²).
-    std::vector<Eigen::Matrix<double, 4, 2>> dNds_;
+    std::vector<ElementKernel> kernel_;
+    // Per element and Gauss point (index 4e + g): J⁻¹ of the local frame
+    // (for strainStress) and the Gauss weight times det J (m²).
+    std::vector<Eigen::Matrix2d> J_inv_;
     std::vector<double> dA_;
 };
 

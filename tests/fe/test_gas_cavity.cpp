@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -342,6 +343,81 @@ TEST(GasCavityPressure, PressureWorkOverAMotionEqualsLossOfPotential) {
             EXPECT_NEAR(W, -dE, 1e-8 * std::abs(dE));
         }
     }
+}
+
+// The header's formulas evaluated as written (b, c, d, the weights α_a, β_a,
+// V = ⅓·Σ (x_a − o)·g_a about the mean of the surface's nodes), kept here to
+// check the restructured kernels: adds ∂V/∂x into dVdx, Σ g_a of the faces
+// flagged in is_rim into rim_g and Σ |g_a| of them into rim_abs, and returns V.
+double referenceVolumeGradient(const Quads& faces, const std::vector<bool>& is_rim, const Nodes& x, Nodes& dVdx,
+                               Eigen::Vector3d& rim_g, double& rim_abs) {
+    std::vector<int> nodes;
+    for (const std::array<int, 4>& q : faces) nodes.insert(nodes.end(), q.begin(), q.end());
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    Eigen::Vector3d o = Eigen::Vector3d::Zero();
+    for (int n : nodes) o += x[n];
+    o /= static_cast<double>(nodes.size());
+    const double alpha[4] = {1.0 / 12, 1.0 / 6, 1.0 / 6, 1.0 / 12}, beta[4] = {1.0 / 12, 1.0 / 12, 1.0 / 6, 1.0 / 6};
+    double flux = 0.0;
+    rim_g.setZero();
+    rim_abs = 0.0;
+    for (std::size_t f = 0; f < faces.size(); ++f) {
+        const std::array<int, 4>& q = faces[f];
+        const Eigen::Vector3d b = x[q[1]] - x[q[0]], c = x[q[3]] - x[q[0]];
+        const Eigen::Vector3d d = x[q[0]] - x[q[1]] + x[q[2]] - x[q[3]];
+        for (int a = 0; a < 4; ++a) {
+            const Eigen::Vector3d g = 0.25 * b.cross(c) + alpha[a] * b.cross(d) + beta[a] * d.cross(c);
+            flux += (x[q[a]] - o).dot(g);
+            dVdx[q[a]] += g;
+            if (is_rim[f]) {
+                rim_g += g;
+                rim_abs += g.norm();
+            }
+        }
+    }
+    return flux / 3.0;
+}
+
+TEST(GasCavityPressure, AgreesWithAStraightforwardEvaluationOfTheEquations) {
+    // A warped torus far from the origin, its lowest band of faces the rim.
+    Surface S = torus(0.2, 0.08, 32, 12);
+    perturb(S.x, 0.004, 17);
+    for (Eigen::Vector3d& q : S.x) q += Eigen::Vector3d(110.0, -1.5, 0.3);
+    Quads wall, rim, all;
+    for (std::size_t f = 0; f < S.quads.size(); ++f) (f % 12 == 6 ? rim : wall).push_back(S.quads[f]);
+    all = wall;
+    all.insert(all.end(), rim.begin(), rim.end());
+    std::vector<bool> is_rim(all.size(), false);
+    std::fill(is_rim.begin() + static_cast<long>(wall.size()), is_rim.end(), true);
+    const GasCavity gas(wall, rim, S.x, tyreGas());
+
+    Nodes x = S.x;
+    perturb(x, 0.003, 19);
+    Nodes g_ref = zeros(x.size());
+    Eigen::Vector3d rim_g;
+    double rim_abs = 0.0;
+    const double V_ref = referenceVolumeGradient(all, is_rim, x, g_ref, rim_g, rim_abs);
+    double g_max = 0.0;
+    for (const Eigen::Vector3d& gi : g_ref) g_max = std::max(g_max, gi.norm());
+
+    EXPECT_NEAR(gas.volume(x), V_ref, 1e-13 * V_ref);
+    Nodes g = zeros(x.size());
+    EXPECT_NEAR(gas.addVolumeGradient(x, g), V_ref, 1e-13 * V_ref);
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((g[i] - g_ref[i]).norm(), 1e-13 * g_max) << "node " << i;
+
+    Nodes f = zeros(x.size());
+    const GasCavityState st = gas.addPressureForces(x, f);
+    const double P = tyreGas().initial_pressure * std::pow(gas.initialVolume() / V_ref, tyreGas().gamma);
+    const double dp = P - tyreGas().ambient_pressure;
+    EXPECT_NEAR(st.volume, V_ref, 1e-13 * V_ref);
+    EXPECT_NEAR(st.pressure, P, 1e-12 * P);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        EXPECT_LT((f[i] - dp * g_ref[i]).norm(), 1e-12 * dp * g_max) << "node " << i;
+    }
+    // The rim band's loads nearly cancel around the ring: compare against
+    // the scale of the terms summed, not the small resultant.
+    EXPECT_LT((st.rim_force - dp * rim_g).norm(), 1e-13 * dp * rim_abs);
 }
 
 void expectThrowsWith(const std::function<void()>& f, const std::string& needle) {

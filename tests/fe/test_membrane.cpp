@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -17,6 +18,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <Eigen/LU>
 
 namespace catapult::fe {
 namespace {
@@ -351,6 +353,126 @@ TEST(MembraneStableStep, EstimateIsBelowTheElementsLumpedMassLimit) {
     const MembraneBlock square({{0, 1, 2, 3}}, shapes[0], mat);
     EXPECT_NEAR(square.waveSpeed(), c, 1e-12 * c);
     EXPECT_NEAR(square.characteristicLength(0, shapes[0]), 0.02 / std::sqrt(2.0), 1e-15);
+}
+
+// Straightforward evaluation of the header's equations, element by element
+// and Gauss point by Gauss point (local frame, J⁻¹, F, E, S, F·S·∂N/∂s), kept
+// here to check that the block's restructured kernel computes the same
+// forces and energy. Returns U and adds the forces into f.
+double referenceInternalForces(const Quads& quads, const Nodes& X, const MembraneMaterial& mat, const Nodes& x,
+                               Nodes& f) {
+    const double g0 = 1.0 / std::sqrt(3.0);
+    const double gxi[4] = {-g0, g0, g0, -g0}, geta[4] = {-g0, -g0, g0, g0};
+    const double nxi[4] = {-1, 1, 1, -1}, neta[4] = {-1, -1, 1, 1};
+    const double E = mat.youngs_modulus, nu = mat.poisson_ratio, t = mat.thickness;
+    double U = 0.0;
+    for (const std::array<int, 4>& q : quads) {
+        for (int g = 0; g < 4; ++g) {
+            Eigen::Matrix<double, 4, 2> dNdxi;
+            for (int a = 0; a < 4; ++a) {
+                dNdxi(a, 0) = 0.25 * nxi[a] * (1.0 + neta[a] * geta[g]);
+                dNdxi(a, 1) = 0.25 * neta[a] * (1.0 + nxi[a] * gxi[g]);
+            }
+            Eigen::Vector3d Gxi = Eigen::Vector3d::Zero(), Geta = Eigen::Vector3d::Zero();
+            for (int a = 0; a < 4; ++a) {
+                Gxi += dNdxi(a, 0) * X[q[a]];
+                Geta += dNdxi(a, 1) * X[q[a]];
+            }
+            const Eigen::Vector3d e1 = Gxi.normalized();
+            const Eigen::Vector3d e2 = Gxi.cross(Geta).normalized().cross(e1);
+            Eigen::Matrix2d J;
+            J << e1.dot(Gxi), e1.dot(Geta), e2.dot(Gxi), e2.dot(Geta);
+            const Eigen::Matrix<double, 4, 2> dNds = dNdxi * J.inverse();
+            const double dA = J.determinant();
+            Eigen::Matrix<double, 3, 2> F = Eigen::Matrix<double, 3, 2>::Zero();
+            for (int a = 0; a < 4; ++a) F += x[q[a]] * dNds.row(a);
+            const Eigen::Matrix2d Eg = 0.5 * (F.transpose() * F - Eigen::Matrix2d::Identity());
+            Eigen::Matrix2d S;
+            S(0, 0) = E / (1.0 - nu * nu) * (Eg(0, 0) + nu * Eg(1, 1));
+            S(1, 1) = E / (1.0 - nu * nu) * (Eg(1, 1) + nu * Eg(0, 0));
+            S(0, 1) = S(1, 0) = E / (1.0 + nu) * Eg(0, 1);
+            U += 0.5 * t * dA * (S.array() * Eg.array()).sum();
+            const Eigen::Matrix<double, 3, 2> P = F * S;
+            for (int a = 0; a < 4; ++a) f[q[a]] += t * dA * P * dNds.row(a).transpose();
+        }
+    }
+    return U;
+}
+
+// Compares the block with the reference on mesh (quads, X) deformed to x:
+// forces to 1e-12 of the largest nodal force, energy to 1e-12 relative.
+void expectMatchesReference(const Quads& quads, const Nodes& X, const Nodes& x, const std::string& what) {
+    const MembraneMaterial mat = fabric();
+    const MembraneBlock block(quads, X, mat);
+    Nodes f = zeros(x.size()), f_ref = zeros(x.size());
+    const double U = block.addInternalForces(x, f);
+    const double U_ref = referenceInternalForces(quads, X, mat, x, f_ref);
+    double f_max = 0.0;
+    for (const Eigen::Vector3d& fi : f_ref) f_max = std::max(f_max, fi.norm());
+    ASSERT_GT(f_max, 0.0) << what;
+    ASSERT_GT(U_ref, 0.0) << what;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        EXPECT_LT((f[i] - f_ref[i]).norm(), 1e-12 * f_max) << what << ": node " << i;
+    }
+    EXPECT_NEAR(U, U_ref, 1e-12 * U_ref) << what;
+    EXPECT_NEAR(block.strainEnergy(x), U_ref, 1e-12 * U_ref) << what;
+}
+
+TEST(MembraneForces, AgreeWithAStraightforwardEvaluationOfTheEquations) {
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    // A warped, distorted sheet in a large general deformation (stretch,
+    // compression, shear, noise), far from the origin.
+    Mesh m = sheet(0.3, 0.2, 6, 4, 0.3);
+    for (Eigen::Vector3d& p : m.X) p.z() = 0.04 * std::sin(9.0 * p.x() + 4.0 * p.y());
+    Eigen::Matrix3d A = someRotation() * Eigen::Vector3d(1.2, 0.85, 1.0).asDiagonal();
+    A(0, 1) += 0.3;
+    Nodes x = transformed(m.X, A, Eigen::Vector3d(110.0, -2.0, 0.5));
+    for (Eigen::Vector3d& p : x) p += 0.01 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    expectMatchesReference(m.quads, m.X, x, "warped sheet");
+
+    // A ring of non-planar quads (a tyre-like torus sector), inflated unevenly.
+    Nodes X;
+    Quads quads;
+    const int N = 24, M = 8;
+    for (int i = 0; i < N; ++i) {
+        for (int j = 0; j < M; ++j) {
+            const double th = 2.0 * kPi * i / N, ph = 2.0 * kPi * j / M;
+            X.emplace_back((0.2 + 0.08 * std::cos(ph)) * std::cos(th), (0.2 + 0.08 * std::cos(ph)) * std::sin(th),
+                           0.08 * std::sin(ph));
+        }
+    }
+    for (int i = 0; i < N; ++i) {
+        for (int j = 0; j < M; ++j) {
+            quads.push_back({i * M + j, ((i + 1) % N) * M + j, ((i + 1) % N) * M + (j + 1) % M, i * M + (j + 1) % M});
+        }
+    }
+    Nodes y;
+    for (const Eigen::Vector3d& p : X) {
+        y.push_back(Eigen::Vector3d(1.05 * p.x(), 1.03 * p.y(), 0.97 * p.z()) +
+                    0.003 * Eigen::Vector3d(u(rng), u(rng), u(rng)));
+    }
+    expectMatchesReference(quads, X, y, "torus");
+}
+
+TEST(MembraneForces, DoNotDependOnTheQuadsNodeOrder) {
+    // The header: the orientation only fixes the local frame. Reversing every
+    // quad and starting it at another corner gives the same forces and energy.
+    Mesh m = sheet(0.3, 0.2, 4, 3, 0.3);
+    for (Eigen::Vector3d& p : m.X) p.z() = 0.03 * std::cos(7.0 * p.x() - 5.0 * p.y());
+    std::mt19937 rng(31);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    Nodes x = transformed(m.X, someRotation() * Eigen::Vector3d(1.1, 0.95, 1.0).asDiagonal(), Eigen::Vector3d::Zero());
+    for (Eigen::Vector3d& p : x) p += 0.005 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    Quads other;
+    for (const std::array<int, 4>& q : m.quads) other.push_back({q[1], q[0], q[3], q[2]});
+    const MembraneBlock a(m.quads, m.X, fabric()), b(other, m.X, fabric());
+    Nodes fa = zeros(x.size()), fb = zeros(x.size());
+    const double Ua = a.addInternalForces(x, fa), Ub = b.addInternalForces(x, fb);
+    double f_max = 0.0;
+    for (const Eigen::Vector3d& fi : fa) f_max = std::max(f_max, fi.norm());
+    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((fa[i] - fb[i]).norm(), 1e-12 * f_max) << "node " << i;
+    EXPECT_NEAR(Ua, Ub, 1e-12 * Ua);
 }
 
 void expectThrowsWith(const std::function<void()>& f, const std::string& needle) {
