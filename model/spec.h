@@ -101,7 +101,7 @@ struct SimulationSpec {
     double output_interval = 1e-3;    ///< s
     double accuracy = 1e-5;           ///< integrator relative accuracy
     double max_step = 5e-3;           ///< s
-    double coupling_step = 5e-4;      ///< macro step H of the FE–multibody coupling, s
+    double coupling_step = 1e-4;      ///< macro step H of the FE–multibody coupling, s
     double fe_step_safety = 0.9;      ///< the FE step over its stable step (Eq. 5)
     Fidelity fidelity = Fidelity::Reduced;
 };

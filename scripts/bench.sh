@@ -2,7 +2,9 @@
 # Times the default reduced-fidelity launch as a whole process (start-up,
 # model reading, assembly, the run, the outputs): 5 runs, min and median wall
 # time, then the run's own figures from summary.json and the rates derived
-# from them. Extra arguments go to `catapult run`.
+# from them. Extra arguments go to `catapult run`. Then the FE kernels'
+# Google Benchmarks (ns per element per evaluation), and with
+# CATAPULT_BENCH_FULL=1 one full-fidelity launch with its FE/Simbody split.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/setup.sh
@@ -87,3 +89,33 @@ print(f"  realizations per simulated second  {show(ratio(real, sim))}")
 print(f"  real-time factor (sim / run wall)  {show(ratio(sim, wall))}")
 print(f"  real-time factor (sim / median process wall)  {show(ratio(sim, t_med))}")
 PY
+
+# The FE kernels (Google Benchmark): ns per element (quad) per evaluation.
+if [[ -x build/bench_fe ]]; then
+    echo
+    echo "FE kernels (time per element per force evaluation):"
+    build/bench_fe --benchmark_min_time=0.2 2>/dev/null | grep -E "^(BM|Hex|Membrane|Cavity|Fe)" || build/bench_fe --benchmark_min_time=0.2
+fi
+
+# With --full: one default launch at full fidelity (four FE tyres), with the
+# share of the wall time in the FE tyres' set-up (inflation, calibration,
+# pressing) and stepping, the rest being Simbody, coupling and outputs.
+if [[ "${CATAPULT_BENCH_FULL:-0}" == 1 ]]; then
+    full="$tmp/full"
+    t0=$(date +%s.%N)
+    build/catapult run data/models/uav20t.xml --fidelity full --quiet --out "$full"
+    t1=$(date +%s.%N)
+    "$CATAPULT_PYTHON" - "$full/summary.json" "$t0" "$t1" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+wall = float(sys.argv[3]) - float(sys.argv[2])
+fe_cal = s.get("fe_calibration_wall_time_s") or 0
+fe_setup = s.get("fe_setup_wall_time_s") or 0
+fe = s.get("fe_wall_time_s") or 0
+print()
+print(f"full-fidelity launch: {wall:.1f} s process wall, {s.get('simulated_time_s')} s simulated")
+print(f"  FE tyres: inflation and calibration {fe_cal:.1f} s, placement {fe_setup:.1f} s, stepping {fe:.1f} s")
+print(f"  Simbody, coupling and outputs       {max(0.0, s.get('wall_time_s', wall) - fe_cal - fe_setup - fe):.1f} s")
+print(f"  FE step {s.get('fe_step_s')} s; end speed {s.get('end_speed_mps')} m/s")
+PY
+fi

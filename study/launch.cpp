@@ -6,12 +6,17 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <future>
+#include <memory>
 #include <limits>
+#include <map>
 
 #include <fmt/format.h>
 
 #include "model/builder.h"
 #include "model/errors.h"
+#include "model/fe_tyres.h"
+#include "subsystems/fe/vtk_writer.h"
 #include "study/stepper.h"
 
 namespace catapult {
@@ -152,7 +157,8 @@ private:
 // integrals; constant for an exact solution.
 struct EnergyBooks {
     double ke = 0, pe = 0, stored = 0, w_motor = 0, w_thrust = 0, w_aero = 0, dissipated = 0;
-    double balance() const { return ke + pe + stored - w_motor - w_thrust - w_aero + dissipated; }
+    double fe = 0;  ///< FE tyres: their energy and what they dissipated, J
+    double balance() const { return ke + pe + stored - w_motor - w_thrust - w_aero + dissipated + fe; }
 };
 
 // Every force element's report at one state, evaluated once.
@@ -225,6 +231,50 @@ struct Peaks {
     }
 };
 
+// An inflated FE tyre and its static curve, computed once per process for
+// each distinct tyre (the runs of a study share them).
+struct CalibratedTyre {
+    fe::FeTyre tyre;
+    TyreCurve curve;
+};
+
+const CalibratedTyre& calibratedTyre(const ModelSpec& spec, std::size_t gear) {
+    static std::map<std::string, std::unique_ptr<CalibratedTyre>> cache;
+    const fe::FeTyreParams p = feTyreParams(spec, gear);
+    const fe::TyreGeometry& g = p.geometry;
+    const std::string key = fmt::format(
+        "{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}", g.outer_radius, g.rim_radius,
+        g.section_width, g.rim_width, g.tread_thickness, g.carcass_thickness, g.elements_around, g.elements_across,
+        g.elements_through, p.rubber.A, p.rubber.B, p.rubber.nu, p.rubber.density, p.rubber_damping,
+        p.fabric.youngs_modulus, p.fabric.poisson_ratio, p.fabric.thickness, p.fabric.density, p.inflation_pressure,
+        p.friction, p.penalty_scale, p.stiffening, p.contact_thickness, p.gravity);
+    auto& slot = cache[key + fmt::format(" {} {} {}", p.contact_damping, p.step_safety, p.ambient_pressure)];
+    if (!slot) {
+        fe::FeTyre t = inflatedTyre(spec, gear);
+        // The curve over the working range, up to nearly half the section height.
+        TyreCurve c = staticCurve(t, {0.06, 0.12, 0.20, 0.28, 0.36, 0.44});
+        slot = std::make_unique<CalibratedTyre>(CalibratedTyre{std::move(t), std::move(c)});
+    }
+    return *slot;
+}
+
+// One FE tyre on its wheel, and the wheel's motion at the last exchange.
+struct FeWheel {
+    std::size_t gear = 0;
+    int wheel = 0;
+    fe::FeTyre tyre;
+    fe::RigidMotion m0;
+};
+
+double feEnergy(const std::vector<FeWheel>& fe) {
+    double e = 0;
+    for (const FeWheel& w : fe) {
+        const fe::FeTyreEnergies t = w.tyre.energies();
+        e += t.total() + t.dissipated;
+    }
+    return e;
+}
+
 // The component a mobilized body belongs to, for messages.
 std::string componentName(const LaunchModel& m, MobilizedBodyIndex i) {
     if (i == m.fuselage.getMobilizedBodyIndex()) return "fuselage";
@@ -265,29 +315,84 @@ const std::vector<std::string> kColumns = {
 
 }  // namespace
 
-LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
+LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     const auto wall0 = std::chrono::steady_clock::now();
-    if (spec.simulation.fidelity == Fidelity::Full)
-        throw InputError(spec.source, 0,
-                         "<simulation> attribute 'fidelity': 'full' needs the FE tyres and FE pin, which "
-                         "this build does not have yet; allowed: reduced");
+    const bool full = spec_in.simulation.fidelity == Fidelity::Full;
+    ModelSpec spec = spec_in;
+
+    // Full fidelity: an inflated FE tyre per gear, and the analytic tyres of
+    // the hook-up calibrated from it (its static load-deflection curve from
+    // its inflated radius), so that the hook-up's gear loads are what the FE
+    // tyres carry when pressed to the same axle heights.
+    std::vector<fe::FeTyre> templates;
+    if (full) {
+        for (std::size_t g = 0; g < spec.gears.size(); ++g) {
+            const CalibratedTyre& c = calibratedTyre(spec, g);
+            templates.push_back(c.tyre);
+            AnalyticTyreParams& t = spec.gears[g].tyre;
+            t.outer_radius = c.curve.inflated_radius;
+            t.table_deflection = c.curve.deflection;
+            t.table_load = c.curve.load;
+        }
+    }
+    const double calibration_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
     Hookup hook = solveHookup(spec);
-    const double hookup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const double hookup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - calibration_wall;
     EventLog log;
     log.gear_liftoff.resize(spec.gears.size());
     const double x0 = hook.model->fuselage.getBodyOriginLocation(hook.state)[0];
     const double stroke_end_q = hook.shuttle_start + spec.catapult.power_stroke;
 
     BuildOptions opt = hook.model->options;
+    if (full) {
+        opt.fe_tyres = true;
+        for (const fe::FeTyre& t : templates) {
+            opt.fe_free_mass.push_back(t.freeMass());
+            opt.fe_free_spin_inertia.push_back(t.freeSpinInertia());
+        }
+    }
     LaunchModel m(spec, opt, [&](LaunchModel& lm) {
         lm.system.addEventHandler(new ReleaseWitness(lm, log));
         lm.system.addEventHandler(new StrokeEndWitness(lm, log, stroke_end_q, x0));
-        for (std::size_t g = 0; g < lm.gears.size(); ++g)
-            lm.system.addEventHandler(new LiftoffWitness(lm, log, g));
+        // With FE tyres lift-off is when a gear's tyres have no node on the
+        // deck, seen at the coupling steps (below).
+        if (!full)
+            for (std::size_t g = 0; g < lm.gears.size(); ++g)
+                lm.system.addEventHandler(new LiftoffWitness(lm, log, g));
         if (lm.tail_bumper) lm.system.addEventHandler(new TailStrikeWitness(lm, log));
     });
     State s = transferState(m, *hook.model, hook.state);
+
+    // The FE tyres on their wheels: each a copy of its gear's inflated tyre,
+    // placed just clear of the deck under its wheel and pressed down to the
+    // hook-up's axle height; their loads at rest are the first held loads.
+    std::vector<FeWheel> fe;
+    if (full) {
+        m.system.realize(s, Stage::Velocity);
+        for (std::size_t g = 0; g < spec.gears.size(); ++g) {
+            for (int i = 0; i < spec.gears[g].wheels; ++i) {
+                FeWheel w{g, i, templates[g], wheelMotion(m, s, g, i)};
+                fe::RigidMotion clear = w.m0;
+                clear.p.z() = spec.gears[g].tyre.outer_radius + 5e-3;
+                w.tyre.moveRigidly(clear);
+                w.tyre.pressTo(w.m0.p.z());
+                w.tyre.moveRigidly(w.m0);
+                w.tyre.updateStableStep();  // loaded, it is stiffer than in the air
+                w.tyre.setTime(0.0);
+                const fe::Wrench W = w.tyre.advance(w.tyre.step(), w.m0, w.m0);
+                HeldTyreLoad held;
+                held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
+                held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
+                held.deck_load = w.tyre.status().deck_load;
+                held.nodes_in_contact = w.tyre.status().nodes_in_contact;
+                m.gears[g]->setHeldLoad(s, i, held);
+                fe.push_back(std::move(w));
+            }
+        }
+    }
+    const double fe_setup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
+                                 calibration_wall - hookup_wall;
 
     RungeKuttaMersonIntegrator integ(m.system);
     integ.setAccuracy(spec.simulation.accuracy);
@@ -298,7 +403,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     integ.initialize(s);
 
     LaunchResult res;
-    res.fidelity = "reduced";
+    res.fidelity = full ? "full" : "reduced";
     res.series.columns = kColumns;
     if (m.tail_bumper) {
         res.series.columns.push_back("tail_clearance_m");
@@ -309,7 +414,13 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     res.series.rows.reserve(n_out + 1);
 
     m.system.realize(integ.getState(), Stage::Acceleration);
-    const double balance0 = energyBooks(m, integ.getState(), snapshot(m, integ.getState()), 0).balance();
+    double fe_energy = feEnergy(fe);  // at the last exchange
+    auto books = [&](const State& st, const Snapshot& snap) {
+        EnergyBooks e = energyBooks(m, st, snap, log.event_energy_loss);
+        e.fe = fe_energy;
+        return e;
+    };
+    const double balance0 = books(integ.getState(), snapshot(m, integ.getState())).balance();
     const bool tty = options.progress && isatty(fileno(stderr));
 
     Peaks peaks;
@@ -326,7 +437,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         const CatapultReport& c = snap.catapult;
         const AirframeReport& af = snap.airframe;
         peaks.add(snap);
-        const double e_bal = energyBooks(m, st, snap, log.event_energy_loss).balance() - balance0;
+        const double e_bal = books(st, snap).balance() - balance0;
         res.series.rows.push_back({
             st.getTime(), X.p()[0] - x0, X.p()[2], v[0], v[2], a[0], pitchAngle(X.R()) * kDeg,
             -dot(w, Vec3(X.R().y())) * kDeg, n.normal, l.normal + r.normal, n.stroke,
@@ -369,7 +480,116 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
         checkTyres(m, snap, st.getTime());
         peaks.add(snap);
     };
-    hooks.sync = [&](const State& adv, State& rep) { m.holdback->setHistory(rep, m.holdback->history(adv)); };
+    hooks.sync = [&](const State& adv, State& rep) {
+        m.holdback->setHistory(rep, m.holdback->history(adv));
+        if (full)
+            for (const FeWheel& w : fe) m.gears[w.gear]->setHeldLoad(rep, w.wheel, m.gears[w.gear]->heldLoad(adv, w.wheel));
+    };
+    // The multirate coupling, FE first: at every boundary t_n the FE tyres
+    // advance over the coming macro step [t_n, t_n + H], their rims moving
+    // from where they are to the wheels' poses now extrapolated by H at the
+    // wheels' present velocities, and their mean wrench over that step is
+    // held by the gears while Simbody takes the same step (two cores, half
+    // the tyres each). The force and the motion then cover the same interval;
+    // holding the previous step's wrench instead (a lag of H) made the stiff
+    // bead-rim mode grow, at H = 0.1 ms within 0.16 s. The rims' paths always
+    // aim at the wheels' actual poses plus one step, so no error accumulates.
+    double fe_wall = 0, t_exchange = 0;
+    long exchanges = 0;
+    // ParaView output of the tyre meshes.
+    std::unique_ptr<fe::VtkSeries> vtk;
+    std::vector<fe::VtkGrid> grids;
+    double next_vtk = 0;
+    auto writeVtk = [&](double t) {
+        if (!vtk || t + 1e-12 < next_vtk) return;
+        std::vector<fe::VtkPart> parts;
+        for (std::size_t k = 0; k < fe.size(); ++k) {
+            grids[k].points = fe[k].tyre.positions();
+            grids[k].point_vectors[0].values = fe[k].tyre.velocities();
+            parts.push_back({fmt::format("{}_{}", spec.gears[fe[k].gear].name, fe[k].wheel + 1), &grids[k]});
+        }
+        vtk->writeFrame(t, parts);
+        next_vtk += options.vtk_interval;
+    };
+    if (full && !options.vtk_dir.empty()) {
+        vtk = std::make_unique<fe::VtkSeries>(options.vtk_dir, "tyres");
+        for (const FeWheel& w : fe) {
+            fe::VtkGrid g;
+            g.hexahedra = w.tyre.mesh().hexahedra;
+            g.quads = w.tyre.mesh().inner_quads;  // the fabric
+            g.point_vectors.push_back({"velocity", {}});
+            grids.push_back(std::move(g));
+        }
+        writeVtk(0.0);
+    }
+    std::vector<int> gear_contact(spec.gears.size(), 1);
+    if (full) {
+        hooks.macro_step = spec.simulation.coupling_step;
+        hooks.exchange = [&](State& adv) {
+            const auto w0 = std::chrono::steady_clock::now();
+            m.system.realize(adv, Stage::Velocity);
+            const double H = std::min(spec.simulation.coupling_step, spec.simulation.t_end - adv.getTime());
+            if (H <= 1e-12) return;
+            std::vector<fe::RigidMotion> m1(fe.size());
+            for (std::size_t k = 0; k < fe.size(); ++k) {
+                fe::RigidMotion w = wheelMotion(m, adv, fe[k].gear, fe[k].wheel);
+                w.p += H * w.v;
+                const double angle = w.w.norm() * H;
+                if (angle > 0) w.R = Eigen::AngleAxisd(angle, w.w.normalized()).toRotationMatrix() * w.R;
+                m1[k] = w;
+            }
+            std::vector<fe::Wrench> W(fe.size());
+            // The tyres stiffen under load: their stable step is estimated
+            // again every 10 ms (warm-started, about 2 % of the work).
+            const bool restep = ++exchanges % 20 == 0;
+            auto work = [&](std::size_t from, std::size_t step) {
+                for (std::size_t k = from; k < fe.size(); k += step) {
+                    if (restep) fe[k].tyre.updateStableStep();
+                    W[k] = fe[k].tyre.advance(H, fe[k].m0, m1[k]);
+                }
+            };
+            try {
+                std::future<void> other = std::async(std::launch::async, work, 1, 2);
+                work(0, 2);
+                other.get();
+            } catch (const RunError&) {
+                throw;
+            } catch (const std::runtime_error& e) {
+                throw RunError(e.what());  // names the tyre, the element and the time
+            }
+            std::vector<int> contact(spec.gears.size(), 0);
+            for (std::size_t k = 0; k < fe.size(); ++k) {
+                HeldTyreLoad held;
+                held.force = Vec3(W[k].force.x(), W[k].force.y(), W[k].force.z());
+                held.moment = Vec3(W[k].moment.x(), W[k].moment.y(), W[k].moment.z());
+                held.deck_load = fe[k].tyre.status().deck_load;
+                held.nodes_in_contact = fe[k].tyre.status().nodes_in_contact;
+                contact[fe[k].gear] += held.nodes_in_contact;
+                m.gears[fe[k].gear]->setHeldLoad(adv, fe[k].wheel, held);
+                fe[k].m0 = m1[k];
+            }
+            // Lift-off: a gear whose tyres have left the deck, at the coupling
+            // step's resolution.
+            const double t = adv.getTime();
+            for (std::size_t g = 0; g < contact.size(); ++g) {
+                if (gear_contact[g] > 0 && contact[g] == 0 && !log.gear_liftoff[g]) {
+                    log.gear_liftoff[g] = t;
+                    log.note(t, "liftoff " + m.gears[g]->name());
+                }
+                gear_contact[g] = contact[g];
+            }
+            bool all_off = true;
+            for (int c : contact) all_off = all_off && c == 0;
+            if (all_off && !log.liftoff) {
+                log.liftoff = t;
+                log.note(t, "liftoff");
+            }
+            t_exchange = t;
+            fe_energy = feEnergy(fe);
+            writeVtk(t);
+            fe_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+        };
+    }
     try {
         runWithDenseOutput(m.system, integ, spec.simulation.t_end, dt, hooks);
     } catch (const RunError&) {
@@ -381,7 +601,7 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
 
     const State& sf = integ.getState();
     m.system.realize(sf, Stage::Acceleration);
-    const EnergyBooks eb = energyBooks(m, sf, snapshot(m, sf), log.event_energy_loss);
+    const EnergyBooks eb = books(sf, snapshot(m, sf));
 
     // Summary.
     auto& S = res.summary;
@@ -433,6 +653,13 @@ LaunchResult runLaunch(const ModelSpec& spec, const LaunchOptions& options) {
     S["energy_residual"] = std::abs(eb.balance() - balance0) / std::max(eb.w_motor, 1.0);
     S["simulated_time_s"] = sf.getTime();
     S["hookup_wall_time_s"] = hookup_wall;
+    if (full) {
+        S["fe_calibration_wall_time_s"] = calibration_wall;
+        S["fe_setup_wall_time_s"] = fe_setup_wall;
+        S["fe_wall_time_s"] = fe_wall;
+        S["fe_energy_J"] = eb.fe;
+        S["fe_step_s"] = fe.empty() ? 0.0 : fe.front().tyre.step();
+    }
     S["hookup_iterations"] = hook.iterations;
     S["steps"] = integ.getNumStepsTaken();
     S["realizations"] = integ.getNumRealizations();

@@ -35,6 +35,10 @@ struct LaunchResult {
 
 struct LaunchOptions {
     bool progress = false;                      ///< progress on stderr
+    /// Full fidelity: write the FE tyre meshes as a ParaView series (.pvd of
+    /// .vtu) into this folder every vtk_interval (empty: none).
+    std::string vtk_dir;
+    double vtk_interval = 0.01;                 ///< s
 };
 
 /// Simulate the launch; throws RunError when the run fails and InputError

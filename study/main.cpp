@@ -31,10 +31,27 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
         throw InputError("--vtk: the reduced model has no finite-element meshes to write; use --fidelity full");
     LaunchOptions opt;
     opt.progress = !quiet;
-    const LaunchResult r = runLaunch(spec, opt);
     const std::string dir = out.empty()
         ? "results/" + std::filesystem::path(model).stem().string() : out;
+    // The meshes go to a folder beside the run folder while the run goes on,
+    // and into it when the run has succeeded (never a half-written result).
+    const std::filesystem::path vtk_partial = std::filesystem::path(dir).string() + ".vtk-partial";
+    if (vtk) {
+        std::filesystem::remove_all(vtk_partial);
+        opt.vtk_dir = vtk_partial.string();
+    }
+    LaunchResult r;
+    try {
+        r = runLaunch(spec, opt);
+    } catch (...) {
+        if (vtk) std::filesystem::remove_all(vtk_partial);
+        throw;
+    }
     writeRunFolder(dir, r, doc.text());
+    if (vtk) {
+        std::filesystem::remove_all(std::filesystem::path(dir) / "vtk");
+        std::filesystem::rename(vtk_partial, std::filesystem::path(dir) / "vtk");
+    }
     if (!quiet) {
         std::cout << "run folder: " << dir << "\n";
         for (const auto& e : r.events) std::cout << "  event " << e << "\n";

@@ -49,8 +49,18 @@ void runWithDenseOutput(const System& system, Integrator& integ, double t_end, d
         f0 = f1;
     };
 
+    const double H = hooks.macro_step;
+    long macro = H > 0 ? static_cast<long>(std::floor(t0 / H + 1e-9)) + 1 : 0;
+    if (H > 0 && hooks.exchange) {  // the first exchange, at the start
+        hooks.exchange(integ.updAdvancedState());
+        integ.reinitialize(Stage::Dynamics, false);
+        system.realize(adv, Stage::Acceleration);
+        rep = adv;
+        f0 = adv.getYDot();
+    }
     while (k <= n) {
-        const Integrator::SuccessfulStepStatus status = integ.stepTo(t_end, Infinity);
+        const double boundary = H > 0 ? std::min(macro * H, t_end) : Infinity;
+        const Integrator::SuccessfulStepStatus status = integ.stepTo(t_end, boundary);
         emit();
         if (status == Integrator::ReachedEventTrigger) {
             HandleEventsResults res;
@@ -64,7 +74,19 @@ void runWithDenseOutput(const System& system, Integrator& integ, double t_end, d
             y0 = adv.getY();
             f0 = adv.getYDot();
             if (hooks.step) hooks.step(adv);
-        } else if (status == Integrator::EndOfSimulation) {
+        }
+        if (H > 0 && adv.getTime() >= boundary - 1e-12 * t_end) {
+            ++macro;
+            if (hooks.exchange) {
+                hooks.exchange(integ.updAdvancedState());
+                integ.reinitialize(Stage::Dynamics, false);
+                system.realize(adv, Stage::Acceleration);
+                if (hooks.sync) hooks.sync(adv, rep);
+                f0 = adv.getYDot();
+            }
+            continue;
+        }
+        if (status == Integrator::EndOfSimulation) {
             if (k <= n)
                 throw std::runtime_error(fmt::format("the integrator ended the run at t = {:.4f} s", adv.getTime()));
         }

@@ -517,7 +517,7 @@ TEST(ReadModel, FiniteElementTyresReadTheirMeshAndMaterials) {
     // modulus 2 MPa) and the engine's default cord layer.
     EXPECT_DOUBLE_EQ(2 * (n.rubber.A + n.rubber.B), 2e6);
     EXPECT_DOUBLE_EQ(n.fabric.youngs_modulus, 1e9);
-    EXPECT_DOUBLE_EQ(m.simulation.coupling_step, 5e-4);
+    EXPECT_DOUBLE_EQ(m.simulation.coupling_step, 1e-4);
 }
 
 TEST(ReadModelErrors, RubberShearModulusMustBePositive) {

@@ -239,6 +239,9 @@ void FeTyre::evaluateForces(double dt) {
     const DeckContactReport c = contact_ ? contact_->step(dt, x_, v_half_, m_, f_ext_) : DeckContactReport{};
     status_.deck_load = c.normal_load;
     status_.nodes_in_contact = c.nodes_in_contact;
+    if (p_.gravity != 0)
+        for (std::size_t i = 0; i < n; ++i)
+            if (!is_rim_[i]) f_ext_[i].z() -= m_[i] * p_.gravity;
     for (std::size_t i = 0; i < n; ++i)
         if (!is_rim_[i]) a_[i] = (f_ext_[i] - f_int_[i] - f_damp_[i]) * inv_m_[i];
 }
@@ -403,6 +406,7 @@ FeTyreEnergies FeTyre::energies() const {
         if (is_rim_[i]) continue;
         e.kinetic += 0.5 * m_[i] * v_[i].squaredNorm();
         e.kinetic_leapfrog += 0.5 * m_[i] * (v_[i].squaredNorm() - 0.25 * dt_ * dt_ * a_[i].squaredNorm());
+        e.gravity += m_[i] * p_.gravity * x_[i].z();
     }
     e.strain = strain_energy_;
     e.gas = gas_->potentialEnergy(status_.volume);

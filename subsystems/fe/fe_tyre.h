@@ -52,6 +52,7 @@ struct FeTyreParams {
     double contact_thickness = 5e-3;     ///< H_cont of Eq. 11, m
     double contact_damping = 0.1;        ///< ξ of Eq. 12
     double step_safety = 0.9;            ///< FE step over the critical step
+    double gravity = 0.0;                ///< on the free nodes, along −z of G, m/s²
 };
 
 /// Pose and velocity of the wheel frame W in G.
@@ -80,7 +81,8 @@ struct FeTyreEnergies {
     double contact = 0;        ///< penalty springs, J
     double dissipated = 0;     ///< contact damping and slip, rubber damping, J
     double rim_work = 0;       ///< work of the rim on the tyre, J
-    double total() const { return kinetic + strain + gas + contact; }
+    double gravity = 0;        ///< potential of the free nodes' weight, Σ m·g·z, J
+    double total() const { return kinetic + strain + gas + contact + gravity; }
 };
 
 /// What the last step saw.

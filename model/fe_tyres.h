@@ -1,0 +1,36 @@
+#pragma once
+/// The finite-element tyres of the full-fidelity model, one per wheel: their
+/// parameters from the model file, the wheels' motions as the FE tyres see
+/// them, and the static load–deflection curve that calibrates the reduced
+/// model's analytic tyre so that the two fidelities agree.
+#include <vector>
+
+#include <Simbody.h>
+
+#include "model/builder.h"
+#include "model/spec.h"
+#include "subsystems/fe/fe_tyre.h"
+
+namespace catapult {
+
+/// The FE tyre of gear `gear` as the model file describes it.
+fe::FeTyreParams feTyreParams(const ModelSpec& spec, std::size_t gear);
+
+/// Pose and velocity of wheel `wheel` of gear `gear` (the wheel frame: axle
+/// along its z), needs Velocity stage.
+fe::RigidMotion wheelMotion(const LaunchModel& m, const SimTK::State& s, std::size_t gear, int wheel);
+
+/// An inflated tyre of gear `gear`, in the air above the deck, at rest.
+/// Throws InputError naming the gear for a tyre that cannot be meshed.
+fe::FeTyre inflatedTyre(const ModelSpec& spec, std::size_t gear);
+
+/// The static load–deflection curve of an inflated tyre pressed onto the flat
+/// deck, deflection measured from its inflated radius: rows at the given
+/// fractions of the section height (R − r_rim), the origin first.
+struct TyreCurve {
+    double inflated_radius = 0;  ///< m
+    std::vector<double> deflection, load;  ///< m, N
+};
+TyreCurve staticCurve(const fe::FeTyre& inflated, const std::vector<double>& fractions);
+
+}  // namespace catapult
