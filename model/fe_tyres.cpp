@@ -15,7 +15,7 @@ fe::FeTyreParams feTyreParams(const ModelSpec& spec, std::size_t gear) {
     const FeTyreSpec& f = g.fe_tyre;
     fe::FeTyreParams p;
     p.name = "gear " + g.name + " tyre";
-    p.geometry.outer_radius = g.tyre.outer_radius;
+    p.geometry.outer_radius = f.mesh_outer_radius > 0 ? f.mesh_outer_radius : g.tyre.outer_radius;
     p.geometry.rim_radius = g.tyre.rim_radius;
     p.geometry.section_width = g.tyre.section_width;
     p.geometry.rim_width = f.rim_width;

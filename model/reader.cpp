@@ -320,6 +320,10 @@ private:
                 gear.fe_tyre.rubber = read<fe::MooneyRivlinParams>(child(fe, "rubber"));
                 gear.fe_tyre.fabric = read<fe::MembraneMaterial>(child(fe, "fabric"));
             }
+            // The FE mesh keeps the written outer radius; a calibrated curve's
+            // rows count from its own (inflated) radius, the analytic tyre's.
+            gear.fe_tyre.mesh_outer_radius = gear.tyre.outer_radius;
+            if (gear.tyre.load_radius > 0) gear.tyre.outer_radius = gear.tyre.load_radius;
             gears.push_back(std::move(gear));
             at_.gears.push_back(g);
             at_.oleos.push_back(oleo ? oleo : g);

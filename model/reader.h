@@ -56,6 +56,13 @@ public:
     /// end of the element's start tag. Throws InputError (nothing changed).
     void set(const std::string& path, const std::string& value);
 
+    /// Replaces the rows `row` (repeated child elements such as load_point)
+    /// of the element at `element_path` with `rows`, each the attributes of
+    /// one row as written (`deflection="12 mm" load="40 kN"`), as the
+    /// element's first children, one per line. Throws InputError for a path
+    /// the file does not have or rows the schema rejects (nothing changed).
+    void setRows(const std::string& element_path, const std::string& row, const std::vector<std::string>& rows);
+
     /// The file's text, edits included.
     const std::string& text() const { return text_; }
     /// The name used in messages (the path it was loaded from).

@@ -481,6 +481,7 @@ const Binding<AnalyticTyreParams>& binding<AnalyticTyreParams>() {
             .real("relaxation_length", &Tyre::relaxation_length, "m", gt(0), le(5), "slip relaxation length sigma")
             .real("mass", &Tyre::mass, "kg", gt(0), le(1000), "wheel and tyre mass")
             .real("spin_inertia", &Tyre::spin_inertia, "kg*m^2", gt(0), le(100), "wheel and tyre inertia about the axle")
+            .real("load_radius", &Tyre::load_radius, "m", ge(0), le(2), "unloaded radius the load_point rows are measured from (catapult calibrate writes the FE tyre's inflated radius); 0: outer_radius")
             .children({"load_point", "fe"})
             .build();
     return b;

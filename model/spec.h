@@ -29,6 +29,7 @@ struct AircraftSpec {
 /// contact with the deck (Eqs. 6–17). The outer and rim radii, the section
 /// width, the inflation pressure and the friction come from the gear's tyre.
 struct FeTyreSpec {
+    double mesh_outer_radius = 0.0;    ///< the tyre's outer_radius as written (the mesh's); 0: the tyre's
     double rim_width = 0.0;            ///< between the rim flanges, m (0: 0.7 of the section width)
     double tread_thickness = 0.020;    ///< rubber at the crown, m
     double carcass_thickness = 0.010;  ///< sidewall rubber, m

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 
 #include "model/describe.h"
 #include "model/errors.h"
+#include "model/fe_tyres.h"
 #include "model/reader.h"
 #include "study/launch.h"
 #include "study/outputs.h"
@@ -67,6 +69,41 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
     return 0;
 }
 
+// Calibrates each gear's analytic tyre from its FE tyre: the inflated FE
+// tyre is pressed onto the deck and its static load-deflection curve is
+// written as the tyre's <load_point> rows, measured from its inflated radius
+// (load_radius).
+int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet) {
+    ModelDocument doc = ModelDocument::load(model);
+    const ModelSpec spec = readModel(doc);
+    const std::vector<double> fractions = {0.03, 0.06, 0.10, 0.15, 0.20, 0.26, 0.32, 0.38, 0.44, 0.50};
+    std::map<std::string, TyreCurve> done;  // the twin main gears share one tyre
+    for (std::size_t g = 0; g < spec.gears.size(); ++g) {
+        const fe::FeTyreParams p = feTyreParams(spec, g);
+        const std::string key = fmt::format("{} {} {} {} {} {}", p.geometry.outer_radius, p.geometry.rim_radius,
+                                            p.geometry.section_width, p.geometry.tread_thickness,
+                                            p.geometry.carcass_thickness, p.inflation_pressure);
+        if (!done.count(key)) {
+            if (!quiet) std::cerr << "calibrating the " << spec.gears[g].name << " tyre...\n";
+            done[key] = staticCurve(inflatedTyre(spec, g), fractions);
+        }
+        const TyreCurve& c = done[key];
+        std::vector<std::string> rows;
+        for (std::size_t i = 0; i < c.deflection.size(); ++i)
+            rows.push_back(fmt::format("deflection=\"{:.2f} mm\" load=\"{:.3f} kN\"", c.deflection[i] * 1e3, c.load[i] / 1e3));
+        const std::string tyre = "gear[" + spec.gears[g].name + "]/tyre";
+        doc.setRows(tyre, "load_point", rows);
+        doc.set(tyre + "@load_radius", fmt::format("{:.5f} m", c.inflated_radius));
+        if (!quiet) {
+            std::cout << spec.gears[g].name << ": inflated radius " << fmt::format("{:.4f}", c.inflated_radius) << " m\n";
+            for (std::size_t i = 0; i < c.deflection.size(); ++i)
+                std::cout << fmt::format("  {:7.2f} mm  {:9.3f} kN\n", c.deflection[i] * 1e3, c.load[i] / 1e3);
+        }
+    }
+    doc.save(outfile.empty() ? model : outfile);
+    return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -98,6 +135,12 @@ int main(int argc, char** argv) {
     set->add_option("ASSIGNMENTS", assignments, "PATH=VALUE ...")->required();
     set->add_option("-o", outfile, "write to this file instead of editing in place");
 
+    auto* calibrate = app.add_subcommand(
+        "calibrate", "write each tyre's static load-deflection curve, from its FE tyre, into the model (<load_point> rows)");
+    calibrate->add_option("MODEL", model, "model file (.xml)")->required();
+    calibrate->add_option("-o", outfile, "write to this file instead of editing in place");
+    calibrate->add_flag("--quiet", quiet, "print nothing");
+
     std::string study;
     int jobs = 0;
     bool resume = false;
@@ -122,6 +165,7 @@ int main(int argc, char** argv) {
 
     try {
         if (run->parsed()) return runCommand(model, out, sets, fidelity, quiet, vtk);
+        if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet);
         if (check->parsed()) {
             const ModelSpec spec = loadModel(model);
             std::cout << describeModel(spec);

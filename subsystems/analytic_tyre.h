@@ -30,6 +30,7 @@ struct AnalyticTyreParams {
     double stiffening_deflection = 0.05;///< δ_s, m (F_el = kδ(1+δ/δ_s))
     std::vector<double> table_deflection; ///< optional F(δ) table, m
     std::vector<double> table_load;       ///< optional F(δ) table, N
+    double load_radius = 0.0;             ///< as read: the table's unloaded radius (0: outer_radius); the reader moves it into outer_radius
     double damping = 3.0e3;             ///< c, N·s/m
     double rolling_resistance = 0.02;   ///< f_rr
     double friction = 0.8;              ///< μ_peak

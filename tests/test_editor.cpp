@@ -235,3 +235,35 @@ TEST(ModelEditor, SaveWritesTheTextAndReloads) {
 
 }  // namespace
 }  // namespace catapult
+
+namespace catapult {
+namespace {
+
+TEST(ModelEditor, SetRowsReplacesTheRowsAndKeepsEverythingElse) {
+    ModelDocument doc = defaultDocument();
+    const std::string before = doc.text();
+    doc.setRows("gear[nose]/tyre", "load_point",
+                {"deflection=\"0 mm\" load=\"0 kN\"", "deflection=\"20 mm\" load=\"30 kN\"", "deflection=\"50 mm\" load=\"90 kN\""});
+    ModelSpec m = readModel(doc);
+    ASSERT_EQ(m.gear("nose").tyre.table_load.size(), 3u);
+    EXPECT_DOUBLE_EQ(m.gear("nose").tyre.table_load[2], 90e3);
+    EXPECT_TRUE(m.gear("main_left").tyre.table_load.empty());
+    // Again, with other rows: the old ones go, nothing else moves.
+    doc.setRows("gear[nose]/tyre", "load_point", {"deflection=\"0 mm\" load=\"0 kN\"", "deflection=\"30 mm\" load=\"50 kN\""});
+    m = readModel(doc);
+    ASSERT_EQ(m.gear("nose").tyre.table_load.size(), 2u);
+    EXPECT_DOUBLE_EQ(m.gear("nose").tyre.table_deflection[1], 0.030);
+    doc.setRows("gear[nose]/tyre", "load_point", {});
+    EXPECT_EQ(doc.text(), before) << "removing every row gives the file back byte for byte";
+}
+
+TEST(ModelEditor, SetRowsRefusesRowsTheSchemaRejects) {
+    ModelDocument doc = defaultDocument();
+    const std::string before = doc.text();
+    EXPECT_THROW(doc.setRows("gear[nose]/tyre", "load_point", {"deflection=\"20 mm\" load=\"-5 kN\"", "deflection=\"30 mm\" load=\"9 kN\""}),
+                 InputError);
+    EXPECT_EQ(doc.text(), before);
+}
+
+}  // namespace
+}  // namespace catapult

@@ -528,3 +528,20 @@ TEST(ReadModelErrors, RubberShearModulusMustBePositive) {
 
 }  // namespace
 }  // namespace catapult
+
+namespace catapult {
+namespace {
+
+TEST(ReadModel, ACalibratedCurveCountsFromItsLoadRadiusWhileTheMeshKeepsTheOuterRadius) {
+    const std::string t = replaced(defaultText(), "spin_inertia=\"0.55 kg*m^2\">",
+                                   "spin_inertia=\"0.55 kg*m^2\" load_radius=\"0.2878 m\">\n"
+                                   "      <load_point deflection=\"0 mm\" load=\"0 kN\"/>\n"
+                                   "      <load_point deflection=\"50 mm\" load=\"70 kN\"/>\n");
+    const ModelSpec m = readModel(ModelDocument::parse(t, "calibrated.xml"));
+    EXPECT_DOUBLE_EQ(m.gear("nose").tyre.outer_radius, 0.2878);  // the analytic tyre's unloaded radius
+    EXPECT_DOUBLE_EQ(m.gear("nose").fe_tyre.mesh_outer_radius, 0.279);  // the FE mesh's, as written
+    EXPECT_DOUBLE_EQ(m.gear("main_left").tyre.outer_radius, 0.381);     // no load_radius: unchanged
+}
+
+}  // namespace
+}  // namespace catapult
