@@ -1,7 +1,9 @@
 // CLI: the commands, their exit statuses and their error messages.
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +11,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -168,3 +171,50 @@ TEST(Cli, ShortRunWritesTheRunFolder) {
 }
 
 }  // namespace
+
+namespace catapult {
+namespace {
+
+// Full fidelity, briefly: four FE tyres pressed to the hook-up, the run
+// folder with the ParaView series of the meshes, and nothing left over.
+TEST(Cli, FullFidelityRunsWithFeTyresAndWritesTheirMeshes) {
+    const fs::path dir = scratch("full_short");
+    const Result r = run("run " + kModel + " --fidelity full --quiet --vtk --out " + dir.string() +
+                         " --set simulation@t_end=0.02");
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream sj(dir / "summary.json");
+    const nlohmann::json s = nlohmann::json::parse(sj);
+    EXPECT_EQ(s["fidelity"], "full");
+    EXPECT_GT(s["fe_step_s"].get<double>(), 0.0);
+    // The meshes: one .pvd listing the four tyres at every output.
+    std::ifstream pvd(dir / "vtk" / "tyres.pvd");
+    ASSERT_TRUE(pvd.good());
+    const std::string text((std::istreambuf_iterator<char>(pvd)), std::istreambuf_iterator<char>());
+    for (const char* part : {"nose_1", "nose_2", "main_left_1", "main_right_1"})
+        EXPECT_NE(text.find(part), std::string::npos) << part;
+    EXPECT_FALSE(fs::exists(dir.string() + ".vtk-partial"));
+    // The hook-up was calibrated from these FE tyres, so they carry the
+    // aircraft at rest: the CG's vertical acceleration stays below 1 % of g.
+    std::ifstream csv(dir / "timeseries.csv");
+    const auto split = [](const std::string& line) {
+        std::vector<std::string> f;
+        std::stringstream ss(line);
+        for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
+        return f;
+    };
+    std::string line;
+    std::getline(csv, line);
+    const std::vector<std::string> header = split(line);
+    const std::size_t az = static_cast<std::size_t>(std::find(header.begin(), header.end(), "az_mps2") - header.begin());
+    ASSERT_LT(az, header.size());
+    int rows = 0;
+    while (std::getline(csv, line)) {
+        const std::vector<std::string> f = split(line);
+        EXPECT_LT(std::abs(std::stod(f.at(az))), 0.098) << "t = " << f[0];
+        ++rows;
+    }
+    EXPECT_EQ(rows, 21);  // 0 to 20 ms every 1 ms
+}
+
+}  // namespace
+}  // namespace catapult
