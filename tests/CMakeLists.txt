@@ -47,6 +47,9 @@ catapult_test_suite(integration_tests integration
   test_equilibrium.cpp
   test_launch.cpp
 )
+catapult_test_suite(fe_integration_tests integration
+  test_fe_launch.cpp
+)
 catapult_test_suite(cli_tests cli
   test_cli.cpp
 )
