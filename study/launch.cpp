@@ -373,10 +373,22 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
         for (std::size_t g = 0; g < spec.gears.size(); ++g) {
             for (int i = 0; i < spec.gears[g].wheels; ++i) {
                 FeWheel w{g, i, templates[g], wheelMotion(m, s, g, i)};
-                fe::RigidMotion clear = w.m0;
-                clear.p.z() = spec.gears[g].tyre.outer_radius + 5e-3;
-                w.tyre.moveRigidly(clear);
-                w.tyre.pressTo(w.m0.p.z());
+                // A wheel like one already placed (the same tyre at the same
+                // height and attitude: the twin nose wheels, the left and right
+                // mains of the symmetric aircraft) takes a copy of it.
+                const FeWheel* twin = nullptr;
+                for (const FeWheel& o : fe)
+                    if (&calibratedTyre(spec_in, o.gear) == &calibratedTyre(spec_in, g) &&
+                        std::abs(o.m0.p.z() - w.m0.p.z()) < 1e-9 && (o.m0.R - w.m0.R).norm() < 1e-9)
+                        twin = &o;
+                if (twin) {
+                    w.tyre = twin->tyre;
+                } else {
+                    fe::RigidMotion clear = w.m0;
+                    clear.p.z() = spec.gears[g].tyre.outer_radius + 5e-3;
+                    w.tyre.moveRigidly(clear);
+                    w.tyre.pressTo(w.m0.p.z());
+                }
                 w.tyre.moveRigidly(w.m0);
                 w.tyre.updateStableStep();  // loaded, it is stiffer than in the air
                 w.tyre.setTime(0.0);

@@ -169,4 +169,11 @@ double DeckContact::elasticEnergy() const {
     return E;
 }
 
+void DeckContact::moveRigidly(const Eigen::Matrix3d& dR, const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
+    for (std::size_t s = 0; s < slaves_.size(); ++s) {
+        x_prev_[s] = dR * (x_prev_[s] - from) + to;
+        u_elastic_[s] = dR * u_elastic_[s];
+    }
+}
+
 }  // namespace catapult::fe

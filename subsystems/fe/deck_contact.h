@@ -112,6 +112,11 @@ public:
     const Eigen::Vector3d& stickDisplacement(std::size_t s) const { return u_elastic_[s]; }
     const DeckContactParams& params() const { return p_; }
 
+    /// The slaves moved rigidly, x → dR·(x − from) + to (a tyre relocated
+    /// with its footprint): the contact history moves with them, so the stick
+    /// springs keep their loads instead of seeing the move as slip.
+    void moveRigidly(const Eigen::Matrix3d& dR, const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+
 private:
     std::vector<int> slaves_;
     std::size_t num_nodes_ = 0;

@@ -320,6 +320,9 @@ void FeTyre::moveRigidly(const RigidMotion& at) {
         v_[i] = at.v + at.w.cross(x_[i] - at.p);
         v_half_[i] = v_[i];
     }
+    // The contact history moves with the tyre (the stick springs hold part
+    // of a pressed footprint's statics).
+    if (contact_) contact_->moveRigidly(dR, rim_.p, at.p);
     rim_ = at;
     evaluateForces(dt_);
 }

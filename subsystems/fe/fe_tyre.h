@@ -123,7 +123,8 @@ public:
     Wrench advance(double H, const RigidMotion& m0, const RigidMotion& m1);
 
     /// Holds the tyre at rest in its current shape with the rim at `at`
-    /// (a rigid move of the whole tyre), keeping its deformation.
+    /// (a rigid move of the whole tyre), keeping its deformation and the
+    /// tread's contact history.
     void moveRigidly(const RigidMotion& at);
 
     /// Re-estimate the critical step in the current state (the stiffness

@@ -232,6 +232,31 @@ TEST(DeckContactFriction, PushBelowCoulombSticksOnTheStickSpring) {
     EXPECT_NEAR(rig.last.force_on_deck.x(), F, 1e-3 * F);  // the deck takes the push
 }
 
+TEST(DeckContactFriction, ARigidMoveCarriesTheStickSpringsAlong) {
+    // A stuck node holding a tangential push, then moved rigidly 0.25 m
+    // sideways (a tyre copied to its twin wheel): its stick spring keeps the
+    // same load; a move without moveRigidly would read as 0.25 m of slip.
+    DeckContactParams p = baseParams();
+    p.friction = 0.5;
+    p.damping_ratio = 0.2;
+    const double k = baseStiffness(p);
+    const double W = kMass * kG, F = 0.6 * p.friction * W;
+    const double period = 2.0 * kPi * std::sqrt(kMass / k), T_ramp = 200.0 * period;
+    Rig rig({Eigen::Vector3d(0.0, 0.0, -W / k)}, {Eigen::Vector3d::Zero()}, kPenaltyStep, p);
+    rig.applied = [&](double t, std::size_t) {
+        const double s = t < T_ramp ? 0.5 * (1.0 - std::cos(kPi * t / T_ramp)) : 1.0;
+        return Eigen::Vector3d(F * s, 0.0, 0.0);
+    };
+    while (rig.t < 1.2 * T_ramp) rig.advance();
+    const Eigen::Vector3d u = rig.contact.stickDisplacement(0);
+    const Eigen::Vector3d shift(0.0, 0.25, 0.0);
+    rig.contact.moveRigidly(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), shift);
+    rig.x[0] += shift;
+    for (int i = 0; i < 10; ++i) rig.advance();
+    EXPECT_NEAR((rig.contact.stickDisplacement(0) - u).norm(), 0.0, 1e-3 * u.norm());
+    EXPECT_EQ(rig.contact.frictionDissipation(), 0.0) << "no slip";
+}
+
 TEST(DeckContactFriction, PushAboveCoulombSlidesUnderTheNetForce) {
     // F = 1.5·μW: once slipping, the node accelerates at (F − μW)/m.
     DeckContactParams p = baseParams();
