@@ -173,38 +173,265 @@ HourglassModuli hourglassModuli(const MooneyRivlin& material) {
     return HourglassModuli{E, material.shearModulus(), nu, E / (1.0 - nu * nu)};
 }
 
+// The small helpers of the one-point kernels must be inlined: called, they
+// spill their arrays and the kernels lose about a third of their speed.
+#if defined(__GNUC__)
+#define HEX8_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define HEX8_ALWAYS_INLINE inline
+#endif
+
 // Hourglass energy of one element and its gradient, from the mode amplitudes
-// Q̃_α (reference, in the element's axes; α = 0, 1, 2 the modes ξ₀ξ₁, ξ₁ξ₂,
-// ξ₂ξ₀, α = 3 the mode ξ₀ξ₁ξ₂) and the inverse half lengths r. The header
-// states the strain groups; grad receives ∂U/∂Q̃_α. Quadratic in Q̃, so grad is
-// also K̃·Q̃ (used with rates for the damping).
-double hourglassEnergy(const std::array<Vector3d, 4>& Qt, const Vector3d& r,
-                       const HourglassModuli& mod, double V, std::array<Vector3d, 4>& grad) {
-    for (Vector3d& g : grad) g.setZero();
-    const double c_normal = V / 6.0 * mod.plane_stress;
-    const double c_shear = V / 6.0 * mod.G;
-    const double c_twist = V / 18.0 * mod.E;
+// Q̃_α (reference, in the element's axes, Qt[i][α] its component i; α = 0, 1,
+// 2 the modes ξ₀ξ₁, ξ₁ξ₂, ξ₂ξ₀, α = 3 the mode ξ₀ξ₁ξ₂), the inverse half lengths r and the element's
+// coefficients (V₀/6)·E/(1 − ν²), (V₀/6)·G, (V₀/18)·E. The header states the
+// strain groups; grad receives ∂U/∂Q̃_α. Quadratic in Q̃, so grad is also K̃·Q̃
+// (used with rates for the damping).
+HEX8_ALWAYS_INLINE double hourglassEnergy(const double (&Qt)[3][4], const double (&r)[3], double nu,
+                                          double c_normal, double c_shear, double c_twist,
+                                          double (&grad)[3][4]) {
+    #pragma GCC unroll 8
+    for (auto& g : grad) g[0] = g[1] = g[2] = g[3] = 0.0;
     double U = 0.0;
+    #pragma GCC unroll 8
     for (int t = 0; t < 3; ++t) {
         const int tp = (t + 1) % 3;
         const int tm = (t + 2) % 3;
         // Normal strains varying along ξ_t, coupled by ν in plane stress across t.
-        const double e1 = Qt[t][tp] * r[tp];
+        const double e1 = Qt[tp][t] * r[tp];
         const double e2 = Qt[tm][tm] * r[tm];
-        U += c_normal * (e1 * e1 + 2.0 * mod.nu * e1 * e2 + e2 * e2);
-        grad[t][tp] += 2.0 * c_normal * (e1 + mod.nu * e2) * r[tp];
-        grad[tm][tm] += 2.0 * c_normal * (e2 + mod.nu * e1) * r[tm];
+        U += c_normal * (e1 * e1 + 2.0 * nu * e1 * e2 + e2 * e2);
+        grad[tp][t] += 2.0 * c_normal * (e1 + nu * e2) * r[tp];
+        grad[tm][tm] += 2.0 * c_normal * (e2 + nu * e1) * r[tm];
         // Shear γ between the two other axes, varying along ξ_t (torsion, warping).
-        const double g = Qt[tm][tp] * r[tm] + Qt[t][tm] * r[tp];
+        const double g = Qt[tp][tm] * r[tm] + Qt[tm][t] * r[tp];
         U += c_shear * g * g;
-        grad[tm][tp] += 2.0 * c_shear * g * r[tm];
-        grad[t][tm] += 2.0 * c_shear * g * r[tp];
+        grad[tp][tm] += 2.0 * c_shear * g * r[tm];
+        grad[tm][t] += 2.0 * c_shear * g * r[tp];
         // Mode ξ₀ξ₁ξ₂: normal strain along t varying as the product of the others.
-        const double e3 = Qt[3][t] * r[t];
+        const double e3 = Qt[t][3] * r[t];
         U += c_twist * e3 * e3;
-        grad[3][t] += 2.0 * c_twist * e3 * r[t];
+        grad[t][3] += 2.0 * c_twist * e3 * r[t];
     }
     return U;
+}
+
+// The one-point kernels work on plain arrays of the element's data, node loops
+// as fixed-size Eigen arrays (vectorised), the hourglass sums with their
+// constant signs; the former version on Vector3d/Matrix3d (run-time index
+// checks included, the build has no NDEBUG) took about 1.5 times as long.
+
+using NodeRow = Eigen::Array<double, 8, 1>;  // one component over the 8 nodes
+
+// Σₐ u[a]·v[a] over the 8 nodes (Eigen vectorises the fixed-size reduction).
+HEX8_ALWAYS_INLINE double dot8(const double* u, const double* v) {
+    return (Eigen::Map<const NodeRow>(u) * Eigen::Map<const NodeRow>(v)).sum();
+}
+
+// Node positions (or velocities) of an element by component, xs[i][a] = (x_{c[a]})ᵢ.
+HEX8_ALWAYS_INLINE void gatherComponents(const std::array<int, 8>& c, const std::vector<Vector3d>& x,
+                                         double (&xs)[3][8]) {
+    #pragma GCC unroll 8
+    for (int a = 0; a < 8; ++a) {
+        const double* p = x[c[a]].data();
+        xs[0][a] = p[0];
+        xs[1][a] = p[1];
+        xs[2][a] = p[2];
+    }
+}
+
+HEX8_ALWAYS_INLINE void scatterComponents(const std::array<int, 8>& c, const double (&fs)[3][8],
+                                          std::vector<Vector3d>& f) {
+    #pragma GCC unroll 8
+    for (int a = 0; a < 8; ++a) {
+        double* p = f[c[a]].data();
+        p[0] += fs[0][a];
+        p[1] += fs[1][a];
+        p[2] += fs[2][a];
+    }
+}
+
+// F = Σₐ xₐ ⊗ Bₐ.
+HEX8_ALWAYS_INLINE void meanGradient(const double (&xs)[3][8], const double (&B)[3][8], double (&F)[3][3]) {
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = 0; j < 3; ++j) F[i][j] = dot8(xs[i], B[j]);
+}
+
+// Mode vectors are stored by component, u[i][α] (four modes side by side, so
+// that the products below vectorise over the modes).
+using ModeRow = Eigen::Array<double, 4, 1>;
+
+// ⅛Σₐ h_αa·xₐ for the four hourglass signs, by sums and differences along the
+// element's directions (18 additions per component instead of 28).
+HEX8_ALWAYS_INLINE void hourglassSums(const double (&xs)[3][8], double (&hx)[3][4]) {
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+        const double* y = xs[i];
+        // Differences and sums along ξ of the pairs (0,1), (3,2), (4,5), (7,6).
+        const double d0 = y[1] - y[0], d1 = y[2] - y[3], d2 = y[5] - y[4], d3 = y[6] - y[7];
+        const double s0 = y[1] + y[0], s1 = y[2] + y[3], s2 = y[5] + y[4], s3 = y[6] + y[7];
+        const double d_eta_lo = d1 - d0, d_eta_hi = d3 - d2;
+        hx[i][0] = 0.125 * (d_eta_lo + d_eta_hi);        // ξη
+        hx[i][1] = 0.125 * ((s3 - s2) - (s1 - s0));      // ηζ
+        hx[i][2] = 0.125 * ((d2 + d3) - (d0 + d1));      // ζξ
+        hx[i][3] = 0.125 * (d_eta_hi - d_eta_lo);        // ξηζ
+    }
+}
+
+// out_α = A·u_α.
+HEX8_ALWAYS_INLINE void multiply(const double (&A)[3][3], const double (&u)[3][4], double (&out)[3][4]) {
+    const Eigen::Map<const ModeRow> u0(u[0]), u1(u[1]), u2(u[2]);
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+        Eigen::Map<ModeRow> o(out[i]);
+        o = A[i][0] * u0 + A[i][1] * u1 + A[i][2] * u2;
+    }
+}
+
+// out_α = Aᵀ·u_α.
+HEX8_ALWAYS_INLINE void multiplyTransposed(const double (&A)[3][3], const double (&u)[3][4], double (&out)[3][4]) {
+    const Eigen::Map<const ModeRow> u0(u[0]), u1(u[1]), u2(u[2]);
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+        Eigen::Map<ModeRow> o(out[i]);
+        o = A[0][i] * u0 + A[1][i] * u1 + A[2][i] * u2;
+    }
+}
+
+// A = Rᵀ·F⁻¹.
+HEX8_ALWAYS_INLINE void frameTimesInverse(const double (&R)[3][3], const double (&F_inv)[3][3],
+                                          double (&A)[3][3]) {
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i)
+#pragma GCC unroll 3
+        for (int j = 0; j < 3; ++j) A[i][j] = R[0][i] * F_inv[0][j] + R[1][i] * F_inv[1][j] + R[2][i] * F_inv[2][j];
+}
+
+// M −= Σ_α w_α ⊗ z_α.
+HEX8_ALWAYS_INLINE void subtractOuterProducts(const double (&w)[3][4], const double (&z)[3][4], double (&M)[3][3]) {
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i)
+#pragma GCC unroll 3
+        for (int j = 0; j < 3; ++j)
+            M[i][j] -= (Eigen::Map<const ModeRow>(w[i]) * Eigen::Map<const ModeRow>(z[j])).sum();
+}
+
+// cof F (columns f₁×f₂, f₂×f₀, f₀×f₁ of the columns fᵢ of F), det F, F⁻¹ = cofᵀ/det F.
+HEX8_ALWAYS_INLINE double inverseOf(const double (&F)[3][3], double (&F_inv)[3][3]) {
+    double cof[3][3];
+    #pragma GCC unroll 8
+    for (int j = 0; j < 3; ++j) {
+        const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+        cof[0][j] = F[1][j1] * F[2][j2] - F[2][j1] * F[1][j2];
+        cof[1][j] = F[2][j1] * F[0][j2] - F[0][j1] * F[2][j2];
+        cof[2][j] = F[0][j1] * F[1][j2] - F[1][j1] * F[0][j2];
+    }
+    const double J = F[0][0] * cof[0][0] + F[1][0] * cof[1][0] + F[2][0] * cof[2][0];
+    const double inv_J = 1.0 / J;
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = 0; j < 3; ++j) F_inv[i][j] = cof[j][i] * inv_J;
+    return J;
+}
+
+// The pair of nodes of the edge through node a along ξ, η and ζ: edges are
+// numbered by the pairs (0,1), (3,2), (4,5), (7,6) along ξ, (0,3), (1,2),
+// (4,7), (5,6) along η and (0,4), (1,5), (2,6), (3,7) along ζ, each edge
+// vector pointing from the node at −1 to the node at +1.
+constexpr int kEdgeXi[8] = {0, 0, 1, 1, 2, 2, 3, 3};
+constexpr int kEdgeEta[8] = {0, 1, 1, 0, 2, 3, 3, 2};
+
+// Smallest det F over the corners: the triple product of the three edges
+// leaving each corner times its signed reference inverse (the edges leave a
+// corner as ±the edge vectors, a sign folded into signed_inv_det0).
+HEX8_ALWAYS_INLINE double minCornerDetF(const double (&xs)[3][8], const double (&signed_inv_det0)[8]) {
+    double ex[4][3], ey[4][3], ez[4][3];
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+        const double* y = xs[i];
+        ex[0][i] = y[1] - y[0];
+        ex[1][i] = y[2] - y[3];
+        ex[2][i] = y[5] - y[4];
+        ex[3][i] = y[6] - y[7];
+        ey[0][i] = y[3] - y[0];
+        ey[1][i] = y[2] - y[1];
+        ey[2][i] = y[7] - y[4];
+        ey[3][i] = y[6] - y[5];
+        ez[0][i] = y[4] - y[0];
+        ez[1][i] = y[5] - y[1];
+        ez[2][i] = y[6] - y[2];
+        ez[3][i] = y[7] - y[3];
+    }
+    double d[8];
+#pragma GCC unroll 8
+    for (int a = 0; a < 8; ++a) {
+        const double* e0 = ex[kEdgeXi[a]];
+        const double* e1 = ey[kEdgeEta[a]];
+        const double* e2 = ez[a % 4];
+        d[a] = (e0[0] * (e1[1] * e2[2] - e1[2] * e2[1]) + e0[1] * (e1[2] * e2[0] - e1[0] * e2[2]) +
+                e0[2] * (e1[0] * e2[1] - e1[1] * e2[0])) *
+               signed_inv_det0[a];
+    }
+    double m[4];
+#pragma GCC unroll 4
+    for (int k = 0; k < 4; ++k) m[k] = std::min(d[k], d[k + 4]);
+    return std::min(std::min(m[0], m[2]), std::min(m[1], m[3]));
+}
+
+// Mooney–Rivlin W and S = 2∂W/∂C for symmetric C: the arithmetic of
+// MooneyRivlin::energyAndStress, here so that it inlines into the kernel.
+struct MooneyRivlinConstants {
+    double A, B, C, D;
+};
+
+HEX8_ALWAYS_INLINE double mooneyRivlin(const MooneyRivlinConstants& m, const double (&C)[3][3],
+                                       double (&S)[3][3]) {
+    double cof[3][3];
+    cof[0][0] = C[1][1] * C[2][2] - C[1][2] * C[1][2];
+    cof[1][1] = C[0][0] * C[2][2] - C[0][2] * C[0][2];
+    cof[2][2] = C[0][0] * C[1][1] - C[0][1] * C[0][1];
+    cof[0][1] = cof[1][0] = C[0][2] * C[1][2] - C[0][1] * C[2][2];
+    cof[0][2] = cof[2][0] = C[0][1] * C[1][2] - C[0][2] * C[1][1];
+    cof[1][2] = cof[2][1] = C[0][1] * C[0][2] - C[0][0] * C[1][2];
+    const double I1 = C[0][0] + C[1][1] + C[2][2];
+    const double I2 = cof[0][0] + cof[1][1] + cof[2][2];
+    const double I3 = C[0][0] * cof[0][0] + C[0][1] * cof[0][1] + C[0][2] * cof[0][2];
+    const double inv_I3 = 1.0 / I3;
+    const double inv_I3_sq = inv_I3 * inv_I3;
+    const double vol = -4.0 * m.C * inv_I3_sq * inv_I3 + 4.0 * m.D * (I3 - 1.0);
+    const double two_B = 2.0 * m.B;
+    const double diag = 2.0 * m.A + 2.0 * m.B * I1;
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = 0; j < 3; ++j) S[i][j] = vol * cof[i][j] - two_B * C[i][j];
+    S[0][0] += diag;
+    S[1][1] += diag;
+    S[2][2] += diag;
+    const double dI3 = I3 - 1.0;
+    return m.A * (I1 - 3.0) + m.B * (I2 - 3.0) + m.C * (inv_I3_sq - 1.0) + m.D * dI3 * dI3;
+}
+
+// Nodal forces fₐ = M·Bₐ + Σ_α ⅛h_αa·w_α of the one-point scheme, M already
+// holding −Σ_α w_α ⊗ Z_α, the hourglass part along Bₐ (see the kernel).
+// With signs sᵢ of node a, Σ_α h_αa·w_α = s₀s₁(w₀ + s₂w₃) + s₂(s₁w₁ + s₀w₂).
+HEX8_ALWAYS_INLINE void onePointForces(const double (&M)[3][3], const double (&w)[3][4],
+                                       const double (&B)[3][8], double (&fs)[3][8]) {
+    const Eigen::Map<const NodeRow> B0(B[0]), B1(B[1]), B2(B[2]);
+#pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+        const double w0 = 0.125 * w[i][0], w1 = 0.125 * w[i][1];
+        const double w2 = 0.125 * w[i][2], w3 = 0.125 * w[i][3];
+        const double p_minus = w0 - w3, p_plus = w0 + w3;
+        const double u = w1 + w2, v = w1 - w2;
+        const double hg[8] = {p_minus + u, v - p_minus, p_minus - u, -p_minus - v,
+                              p_plus - u,  -p_plus - v, p_plus + u,  v - p_plus};
+        Eigen::Map<NodeRow> f(fs[i]);
+        f = (M[i][0] * B0 + M[i][1] * B1 + M[i][2] * B2) + Eigen::Map<const NodeRow>(hg);
+    }
 }
 
 std::string elementPrefix(int e) {
@@ -229,14 +456,13 @@ Hex8Block::Hex8Block(std::vector<std::array<int, 8>> connectivity,
     grad_mean_.resize(n);
     const bool one_point = integration_ == Hex8Integration::OnePointHourglass;
     if (one_point) {
-        gamma_.resize(n);
-        frame_.resize(n);
-        inv_half_length_.resize(n);
+        one_point_.resize(n);
     } else {
         grad_gp_.resize(n);
         weight_gp_.resize(n);
     }
     const NaturalTables& t = naturalTables();
+    const HourglassModuli moduli = hourglassModuli(material_);
 
     for (std::size_t ei = 0; ei < n; ++ei) {
         const int e = static_cast<int>(ei);
@@ -300,7 +526,15 @@ Hex8Block::Hex8Block(std::vector<std::array<int, 8>> connectivity,
         grad_mean_[ei] = B;
 
         if (!one_point) continue;
-        // Flanagan–Belytschko hourglass vectors γ_αa = ⅛[h_αa − (Σ_b h_αb·X_b)·Bₐ].
+        OnePointElement& el = one_point_[ei];
+        for (int a = 0; a < 8; ++a) {
+            for (int i = 0; i < 3; ++i) el.grad[i][a] = B[a][i];
+            // The edges leave corner a as −sᵢ·(edge vector): sign −s₀s₁s₂.
+            el.inv_det0[a] = -(kSign[a][0] * kSign[a][1] * kSign[a][2]) * inv_corner_det0_[ei][a];
+        }
+        // Flanagan–Belytschko hourglass vectors γ_αa = ⅛[h_αa − (Σ_b h_αb·X_b)·Bₐ],
+        // kept as ⅛Σ_b h_αb·X_b: the kernels apply the constant signs h_αa.
+        double h_ref[4][3];
         for (int alpha = 0; alpha < 4; ++alpha) {
             std::array<double, 8> h;
             for (int a = 0; a < 8; ++a) {
@@ -309,7 +543,7 @@ Hex8Block::Hex8Block(std::vector<std::array<int, 8>> connectivity,
             }
             Vector3d hX = Vector3d::Zero();
             for (int a = 0; a < 8; ++a) hX += h[a] * Xe[a];
-            for (int a = 0; a < 8; ++a) gamma_[ei][alpha][a] = 0.125 * (h[a] - hX.dot(B[a]));
+            for (int i = 0; i < 3; ++i) h_ref[alpha][i] = 0.125 * hX[i];
         }
         // Element axes and half lengths for the hourglass energy: the rotation
         // closest to the centre's ∂X/∂ξ with unit columns (polar decomposition),
@@ -318,8 +552,19 @@ Hex8Block::Hex8Block(std::vector<std::array<int, 8>> connectivity,
         const Vector3d half_lengths = J0.colwise().norm().transpose();
         const Matrix3d directions = J0 * half_lengths.cwiseInverse().asDiagonal();
         const Eigen::JacobiSVD<Matrix3d> svd(directions, Eigen::ComputeFullU | Eigen::ComputeFullV);
-        frame_[ei] = svd.matrixU() * svd.matrixV().transpose();
-        inv_half_length_[ei] = half_lengths.cwiseInverse();
+        const Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+        const Vector3d r = half_lengths.cwiseInverse();
+        for (int i = 0; i < 3; ++i) {
+            for (int j = 0; j < 3; ++j) el.frame[i][j] = R(i, j);
+            el.inv_half[i] = r[i];
+        }
+        for (int alpha = 0; alpha < 4; ++alpha)
+            for (int i = 0; i < 3; ++i)
+                el.h_ref[i][alpha] = R(0, i) * h_ref[alpha][0] + R(1, i) * h_ref[alpha][1] + R(2, i) * h_ref[alpha][2];
+        el.vol = vol;
+        el.c_normal = vol / 6.0 * moduli.plane_stress;
+        el.c_shear = vol / 6.0 * moduli.G;
+        el.c_twist = vol / 18.0 * moduli.E;
     }
 }
 
@@ -341,49 +586,61 @@ Hex8ForceResult Hex8Block::accumulateInternalForces(const std::vector<Vector3d>&
     NodeArray fe;
 
     if (integration_ == Hex8Integration::OnePointHourglass) {
-        const HourglassModuli moduli = hourglassModuli(material_);
+        const MooneyRivlinParams& mp = material_.params();
+        const MooneyRivlinConstants mr{mp.A, mp.B, material_.coefficientC(), material_.coefficientD()};
+        double xs[3][8];
+        double fs[3][8];
         for (int e = 0; e < n; ++e) {
-            gather(conn_[e], x, xe);
-            const std::array<Vector3d, 8>& B = grad_mean_[e];
-            const Matrix3d F = gradientOf(xe, B);
-            const Matrix3d cof = cofactor(F);
-            const double J = F.col(0).dot(cof.col(0));
-            const double min_det = std::min(J, minCornerDetF(xe, inv_corner_det0_[e]));
+            const OnePointElement& el = one_point_[e];
+            gatherComponents(conn_[e], x, xs);
+            double F[3][3];
+            meanGradient(xs, el.grad, F);
+            double F_inv[3][3];
+            const double J = inverseOf(F, F_inv);
+            const double min_det = std::min(J, minCornerDetF(xs, el.inv_det0));
             if (min_det < result.min_det_F) {
                 result.min_det_F = min_det;
                 result.min_det_F_element = e;
             }
-            const double V = vol0_[e];
-            const Matrix3d C = F.transpose() * F;
-            Matrix3d S;
-            double U = V * material_.energyAndStress(C, S);
-            Matrix3d M = V * (F * S);
+            const double V = el.vol;
+            double C[3][3];
+            #pragma GCC unroll 8
+            for (int i = 0; i < 3; ++i)
+                #pragma GCC unroll 8
+                for (int j = i; j < 3; ++j)
+                    C[i][j] = C[j][i] = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
+            double S[3][3];
+            double U = V * mooneyRivlin(mr, C, S);
+            double M[3][3];
+            #pragma GCC unroll 8
+            for (int i = 0; i < 3; ++i)
+                #pragma GCC unroll 8
+                for (int j = 0; j < 3; ++j)
+                    M[i][j] = V * (F[i][0] * S[0][j] + F[i][1] * S[1][j] + F[i][2] * S[2][j]);
 
-            // Hourglass: Q = F⁻¹q, Q̃ = RᵀQ, w = F⁻ᵀ·R·∂U_hg/∂Q̃ (F⁻¹ = cofᵀ/J).
-            const Matrix3d F_inv = cof.transpose() / J;
-            const Matrix3d& R = frame_[e];
-            std::array<Vector3d, 4> Q;
-            std::array<Vector3d, 4> Qt;
-            for (int alpha = 0; alpha < 4; ++alpha) {
-                const std::array<double, 8>& gam = gamma_[e][alpha];
-                Vector3d q = Vector3d::Zero();
-                for (int a = 0; a < 8; ++a) q += gam[a] * xe[a];
-                Q[alpha].noalias() = F_inv * q;
-                Qt[alpha].noalias() = R.transpose() * Q[alpha];
-            }
-            std::array<Vector3d, 4> dU;
-            U += hourglassEnergy(Qt, inv_half_length_[e], moduli, V, dU);
-            std::array<Vector3d, 4> w;
-            for (int alpha = 0; alpha < 4; ++alpha) {
-                w[alpha].noalias() = F_inv.transpose() * (R * dU[alpha]);
-                M.noalias() -= w[alpha] * Q[alpha].transpose();
-            }
-            for (int a = 0; a < 8; ++a) {
-                Vector3d f = M * B[a];
-                for (int alpha = 0; alpha < 4; ++alpha) f += gamma_[e][alpha][a] * w[alpha];
-                fe[a] = f;
-            }
-            scatterAdd(conn_[e], fe, f_int);
+            // Hourglass: Q = F⁻¹q, Q̃ = RᵀQ, w = F⁻ᵀ·R·∂U_hg/∂Q̃. With
+            // q_α = ⅛Σₐh_αa·xₐ − F·h_α (h_α = ⅛Σ_b h_αb·X_b), Z_α = F⁻¹·⅛Σₐh_αa·xₐ
+            // = Q_α + h_α, so Q̃_α = RᵀZ_α − Rᵀh_α (el.h_ref), and the force
+            // Σ_α(γ_αa·w_α − (w_α⊗Q_α)·Bₐ) is Σ_α(⅛h_αa·w_α − (w_α⊗Z_α)·Bₐ).
+            double hx[3][4];
+            hourglassSums(xs, hx);
+            double Z[3][4];
+            multiply(F_inv, hx, Z);
+            double Qt[3][4];
+            multiplyTransposed(el.frame, Z, Qt);
+#pragma GCC unroll 4
+            for (int alpha = 0; alpha < 4; ++alpha)
+#pragma GCC unroll 3
+                for (int i = 0; i < 3; ++i) Qt[i][alpha] -= el.h_ref[i][alpha];
+            double dU[3][4];
+            U += hourglassEnergy(Qt, el.inv_half, mp.nu, el.c_normal, el.c_shear, el.c_twist, dU);
+            double R_dU[3][4];
+            multiply(el.frame, dU, R_dU);
+            double w[3][4];
+            multiplyTransposed(F_inv, R_dU, w);
+            subtractOuterProducts(w, Z, M);
+            onePointForces(M, w, el.grad, fs);
+            scatterComponents(conn_[e], fs, f_int);
             result.strain_energy += U;
         }
         return result;
@@ -448,46 +705,79 @@ void Hex8Block::accumulateDampingForces(const std::vector<Vector3d>& x,
     NodeArray fe;
 
     if (integration_ == Hex8Integration::OnePointHourglass) {
-        const HourglassModuli moduli = hourglassModuli(material_);
+        const double nu = material_.params().nu;
+        const double two_G_beta = 2.0 * G * beta;
+        const double lambda_beta = lambda * beta;
+        double xs[3][8];
+        double vs[3][8];
+        double fs[3][8];
         for (int e = 0; e < n; ++e) {
-            gather(conn_[e], x, xe);
-            gather(conn_[e], v, ve);
-            const std::array<Vector3d, 8>& B = grad_mean_[e];
-            const Matrix3d F = gradientOf(xe, B);
-            const Matrix3d Fdot = gradientOf(ve, B);
-            const Matrix3d FtFdot = F.transpose() * Fdot;
-            const Matrix3d Edot = 0.5 * (FtFdot + FtFdot.transpose());
-            Matrix3d M = vol0_[e] * (F * viscousStress(Edot));
-            const Matrix3d F_inv = F.inverse();
-            const Matrix3d& R = frame_[e];
-            std::array<Vector3d, 4> Q;
-            std::array<Vector3d, 4> Qt_dot;
-            for (int alpha = 0; alpha < 4; ++alpha) {
-                const std::array<double, 8>& gam = gamma_[e][alpha];
-                Vector3d q = Vector3d::Zero();
-                Vector3d q_dot = Vector3d::Zero();
-                for (int a = 0; a < 8; ++a) {
-                    q += gam[a] * xe[a];
-                    q_dot += gam[a] * ve[a];
+            const OnePointElement& el = one_point_[e];
+            gatherComponents(conn_[e], x, xs);
+            gatherComponents(conn_[e], v, vs);
+            double F[3][3];
+            double F_dot[3][3];
+            meanGradient(xs, el.grad, F);
+            meanGradient(vs, el.grad, F_dot);
+            double F_inv[3][3];
+            inverseOf(F, F_inv);
+            // Ė = sym(FᵀḞ), S_d = β(λ·tr(Ė)·1 + 2G·Ė).
+            double E_dot[3][3];
+            #pragma GCC unroll 8
+            for (int i = 0; i < 3; ++i)
+                #pragma GCC unroll 8
+                for (int j = i; j < 3; ++j) {
+                    const double FtFdot_ij = F[0][i] * F_dot[0][j] + F[1][i] * F_dot[1][j] + F[2][i] * F_dot[2][j];
+                    const double FtFdot_ji = F[0][j] * F_dot[0][i] + F[1][j] * F_dot[1][i] + F[2][j] * F_dot[2][i];
+                    E_dot[i][j] = E_dot[j][i] = 0.5 * (FtFdot_ij + FtFdot_ji);
                 }
-                Q[alpha].noalias() = F_inv * q;
-                // Q̇ = F⁻¹(q̇ − Ḟ·Q): zero for rigid rotation.
-                const Vector3d Q_dot = F_inv * (q_dot - Fdot * Q[alpha]);
-                Qt_dot[alpha].noalias() = R.transpose() * Q_dot;
-            }
-            std::array<Vector3d, 4> KQ_dot;
-            hourglassEnergy(Qt_dot, inv_half_length_[e], moduli, vol0_[e], KQ_dot);
-            std::array<Vector3d, 4> w;
-            for (int alpha = 0; alpha < 4; ++alpha) {
-                w[alpha].noalias() = beta * (F_inv.transpose() * (R * KQ_dot[alpha]));
-                M.noalias() -= w[alpha] * Q[alpha].transpose();
-            }
-            for (int a = 0; a < 8; ++a) {
-                Vector3d f = M * B[a];
-                for (int alpha = 0; alpha < 4; ++alpha) f += gamma_[e][alpha][a] * w[alpha];
-                fe[a] = f;
-            }
-            scatterAdd(conn_[e], fe, f_damp);
+            double Sd[3][3];
+            #pragma GCC unroll 8
+            for (int i = 0; i < 3; ++i)
+                #pragma GCC unroll 8
+                for (int j = 0; j < 3; ++j) Sd[i][j] = two_G_beta * E_dot[i][j];
+            const double vol = lambda_beta * (E_dot[0][0] + E_dot[1][1] + E_dot[2][2]);
+            Sd[0][0] += vol;
+            Sd[1][1] += vol;
+            Sd[2][2] += vol;
+            const double V = el.vol;
+            double M[3][3];
+            #pragma GCC unroll 8
+            for (int i = 0; i < 3; ++i)
+                #pragma GCC unroll 8
+                for (int j = 0; j < 3; ++j)
+                    M[i][j] = V * (F[i][0] * Sd[0][j] + F[i][1] * Sd[1][j] + F[i][2] * Sd[2][j]);
+
+            // As in accumulateInternalForces, Z_α = F⁻¹·⅛Σₐh_αa·xₐ = Q_α + h_α,
+            // so q̇_α − Ḟ·Q_α = ⅛Σₐh_αa·vₐ − Ḟ·Z_α.
+            double hx[3][4];
+            double hv[3][4];
+            hourglassSums(xs, hx);
+            hourglassSums(vs, hv);
+            double Z[3][4];
+            multiply(F_inv, hx, Z);
+            double FdotZ[3][4];
+            multiply(F_dot, Z, FdotZ);
+#pragma GCC unroll 4
+            for (int alpha = 0; alpha < 4; ++alpha)
+#pragma GCC unroll 3
+                for (int i = 0; i < 3; ++i) hv[i][alpha] -= FdotZ[i][alpha];
+            // Q̇ = F⁻¹(q̇ − Ḟ·Q): zero for rigid rotation; Q̃̇ = A·(q̇ − Ḟ·Q), A = Rᵀ·F⁻¹.
+            double A[3][3];
+            frameTimesInverse(el.frame, F_inv, A);
+            double Qt_dot[3][4];
+            multiply(A, hv, Qt_dot);
+            double KQ_dot[3][4];
+            hourglassEnergy(Qt_dot, el.inv_half, nu, el.c_normal, el.c_shear, el.c_twist, KQ_dot);
+#pragma GCC unroll 4
+            for (int alpha = 0; alpha < 4; ++alpha)
+#pragma GCC unroll 3
+                for (int i = 0; i < 3; ++i) KQ_dot[i][alpha] *= beta;
+            double w[3][4];
+            multiplyTransposed(A, KQ_dot, w);
+            subtractOuterProducts(w, Z, M);
+            onePointForces(M, w, el.grad, fs);
+            scatterComponents(conn_[e], fs, f_damp);
         }
         return;
     }

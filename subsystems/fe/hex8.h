@@ -83,6 +83,10 @@
 ///   Speed. Force evaluation of 4000 distorted, deformed elements, CPU time
 ///   per element per evaluation over several runs: one-point 175–245 ns,
 ///   F-bar 860–1210 ns (4–5×); damping evaluation 235–265 ns and 1.4–1.5 µs.
+///   The one-point kernels rewritten on plain per-element arrays (same
+///   results to round-off, ~1e-14; runs alternating with the former code,
+///   which gave 205–215 ns and 260–330 ns): forces 145–155 ns, damping
+///   140–150 ns.
 ///   Default: OnePointHourglass, more accurate and 4–5× faster. F-bar is kept
 ///   as a check on the hourglass treatment (e.g. for badly distorted elements,
 ///   where the brick-derived hourglass energy is only an approximation).
@@ -213,10 +217,21 @@ private:
     std::vector<std::array<double, 8>> node_volume_;     // ∫Nₐ dV₀ per element node
     std::vector<std::array<double, 8>> inv_corner_det0_; // 1/det[edges at corner] in the reference
     std::vector<std::array<Eigen::Vector3d, 8>> grad_mean_;           // Bₐ = (1/V₀)∫∇₀Nₐ dV₀
-    // One-point scheme only.
-    std::vector<std::array<std::array<double, 8>, 4>> gamma_;         // γ_αa
-    std::vector<Eigen::Matrix3d> frame_;                              // element axes R (columns)
-    std::vector<Eigen::Vector3d> inv_half_length_;                    // 1/aᵢ
+    // One-point scheme only: everything the kernels need that depends on the
+    // reference configuration alone, packed per element in plain arrays so that
+    // one element's data is contiguous and the loops over the 8 nodes vectorise.
+    struct OnePointElement {
+        double grad[3][8];       // Bₐ by component: grad[i][a] = Bₐᵢ
+        double h_ref[3][4];      // [i][α]: Rᵀ·h_α, h_α = ⅛Σ_b h_αb·X_b (γ_αa = ⅛h_αa − h_α·Bₐ)
+        double inv_det0[8];      // −s₀s₁s₂/det[edges at corner] in the reference (sᵢ the corner's signs)
+        double frame[3][3];      // element axes R (columns), R(i, j) = frame[i][j]
+        double inv_half[3];      // 1/aᵢ
+        double vol;              // V₀
+        double c_normal;         // (V₀/6)·E/(1 − ν²)
+        double c_shear;          // (V₀/6)·G
+        double c_twist;          // (V₀/18)·E
+    };
+    std::vector<OnePointElement> one_point_;
     // F-bar scheme only.
     std::vector<std::array<std::array<Eigen::Vector3d, 8>, 8>> grad_gp_;  // ∇₀Nₐ at Gauss point g: [g][a]
     std::vector<std::array<double, 8>> weight_gp_;                        // w_g·det(∂X/∂ξ)

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -300,6 +301,68 @@ TEST_P(Hex8Scheme, DampingVanishesForRigidMotionAndDissipatesOtherwise) {
     double power = 0.0;
     for (std::size_t i = 0; i < d.x.size(); ++i) power += v_strain[i].dot(f_strain[i]);
     EXPECT_GT(power, 0.0);
+}
+
+// Forces of the one-point kernel on deformedBlock() as computed by the
+// straightforward Eigen implementation it replaced (before the kernel was
+// rewritten on plain arrays for speed), printed with 17 digits: internal
+// forces, and damping forces for v = 25·wobble(i + 31) m/s, β = 2e-4 s.
+struct SavedNodeForces {
+    double f_int[3];
+    double f_damp[3];
+};
+constexpr double kSavedEnergy = 17290.590154386096;
+constexpr double kSavedMinDetF = 0.83735375375057997;
+constexpr int kSavedMinDetFElement = 2;
+constexpr SavedNodeForces kSavedForces[] = {
+    {{-44299.199156496034, -111314.64885925183, -70024.479747907419}, {1014.3598662976671, 2610.2299927165072, 1457.8311498840735}},
+    {{60673.608452913395, -304106.38966587768, -141509.9934244607}, {-3.4320784972908882, -20.578222695442548, 249.38161918030781}},
+    {{128682.67427807738, -184023.83420370083, -31116.47977165971}, {-208.81325363257858, 1277.5439078759025, 8.9415843421289747}},
+    {{-102702.15422803746, -17850.201742240155, -175984.49515337724}, {2067.7889735476765, -262.8245278237946, 3040.6004869193639}},
+    {{95382.098847483023, -60780.334671749704, -346171.82994492835}, {11421.56446458509, 16359.176873427794, 16731.796782466565}},
+    {{256588.99083247842, -53508.745394058002, -154796.85253059817}, {-9996.9639958777625, 10442.122339286794, 6167.5733551774038}},
+    {{-69982.450146713978, 111491.06919787312, -112563.37092591891}, {912.2950925942306, -645.53305595282677, 1513.6409211810235}},
+    {{53043.929812728078, 228789.73641773232, -199431.28580621991}, {3812.5193780929249, -9713.7859120870562, 17013.669703146501}},
+    {{156174.61820767602, 117165.43389562955, -114487.35704591892}, {-18059.89303399342, -10120.991999682412, 6994.4113581660949}},
+    {{-73378.362467116502, -85148.125005371316, 64498.591269262652}, {582.20603039463617, 1798.6890557954525, -660.50800317748917}},
+    {{-87197.63908179765, -226706.20445839106, 230040.82918762119}, {-1315.387227584135, -222.27830477272335, -1058.2255150978961}},
+    {{30867.709848563325, -157170.8266367148, 147625.77183885491}, {-55.160865868195678, 1188.7766871764159, -718.74800779888585}},
+    {{-173398.67742077413, 47005.073210840448, 121369.91942153926}, {3398.7494793423716, -1640.0627198138293, -2231.2288533928918}},
+    {{-177507.59384050209, 84283.32427674075, 342052.60874810151}, {15549.199818392759, 11563.866670666912, -8947.258421959159}},
+    {{64244.946931237515, 8949.8132906834944, 207278.63613441319}, {-5701.4729377948661, 7024.9096375404461, -16639.293180179444}},
+    {{-107125.32617121167, 151932.18330492434, 50794.96868565405}, {2273.1444161890872, -1357.9121535543891, -1436.6525236089904}},
+    {{-69587.615582587488, 298312.07019309036, 115715.47430949137}, {8555.8707220013875, -15012.331811535038, -6745.2478842250457}},
+    {{59520.440884079952, 152680.60684984102, 66709.34475605133}, {-14246.574848189592, -13269.016456568717, -14740.684571023654}},
+};
+
+TEST(Hex8Block, OnePointKernelReproducesSavedForcesOfReferenceImplementation) {
+    const DeformedBlock d = deformedBlock();
+    const Hex8Block block(d.mesh.conn, d.mesh.X, MooneyRivlin{}, Hex8Integration::OnePointHourglass);
+    ASSERT_EQ(d.x.size(), std::size(kSavedForces));
+    Nodes f = zeros(d.x.size());
+    const Hex8ForceResult r = block.accumulateInternalForces(d.x, f);
+    Nodes v;
+    for (std::size_t i = 0; i < d.x.size(); ++i) v.push_back(25.0 * wobble(static_cast<int>(i) + 31));
+    Nodes fd = zeros(d.x.size());
+    block.accumulateDampingForces(d.x, v, 2e-4, fd);
+
+    // Round-off only: the kernel sums in a different order.
+    EXPECT_NEAR(r.strain_energy, kSavedEnergy, 1e-12 * kSavedEnergy);
+    EXPECT_NEAR(r.min_det_F, kSavedMinDetF, 1e-14);
+    EXPECT_EQ(r.min_det_F_element, kSavedMinDetFElement);
+    double scale = 0.0;
+    double scale_damp = 0.0;
+    for (const SavedNodeForces& s : kSavedForces) {
+        scale = std::max(scale, Vector3d(s.f_int[0], s.f_int[1], s.f_int[2]).norm());
+        scale_damp = std::max(scale_damp, Vector3d(s.f_damp[0], s.f_damp[1], s.f_damp[2]).norm());
+    }
+    for (std::size_t i = 0; i < d.x.size(); ++i) {
+        const SavedNodeForces& s = kSavedForces[i];
+        EXPECT_NEAR((f[i] - Vector3d(s.f_int[0], s.f_int[1], s.f_int[2])).norm(), 0.0, 1e-12 * scale)
+            << "node " << i;
+        EXPECT_NEAR((fd[i] - Vector3d(s.f_damp[0], s.f_damp[1], s.f_damp[2])).norm(), 0.0, 1e-12 * scale_damp)
+            << "node " << i;
+    }
 }
 
 TEST_P(Hex8Scheme, StableStepIsBelowCriticalStepOfLumpedMesh) {
