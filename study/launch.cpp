@@ -534,15 +534,18 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
         }
         writeVtk(0.0);
     }
-    std::vector<int> gear_contact(spec.gears.size(), 1);
+    std::vector<int> gear_contact(spec.gears.size(), 1), contact(spec.gears.size(), 0);
+    std::vector<fe::RigidMotion> m1;  // the exchange's work arrays
+    std::vector<fe::Wrench> W;
     if (full) {
         hooks.macro_step = spec.simulation.coupling_step;
+        m1.resize(fe.size());
+        W.resize(fe.size());
         hooks.exchange = [&](State& adv) {
             const auto w0 = std::chrono::steady_clock::now();
             m.system.realize(adv, Stage::Velocity);
             const double H = std::min(spec.simulation.coupling_step, spec.simulation.t_end - adv.getTime());
             if (H <= 1e-12) return;
-            std::vector<fe::RigidMotion> m1(fe.size());
             for (std::size_t k = 0; k < fe.size(); ++k) {
                 fe::RigidMotion w = wheelMotion(m, adv, fe[k].gear, fe[k].wheel);
                 w.p += H * w.v;
@@ -550,7 +553,6 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                 if (angle > 0) w.R = Eigen::AngleAxisd(angle, w.w.normalized()).toRotationMatrix() * w.R;
                 m1[k] = w;
             }
-            std::vector<fe::Wrench> W(fe.size());
             // The tyres stiffen under load: their stable step is estimated
             // again every 10 ms (warm-started, about 2 % of the work).
             const bool restep = ++exchanges % 20 == 0;
@@ -569,7 +571,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             } catch (const std::runtime_error& e) {
                 throw RunError(e.what());  // names the tyre, the element and the time
             }
-            std::vector<int> contact(spec.gears.size(), 0);
+            std::fill(contact.begin(), contact.end(), 0);
             for (std::size_t k = 0; k < fe.size(); ++k) {
                 HeldTyreLoad held;
                 held.force = Vec3(W[k].force.x(), W[k].force.y(), W[k].force.z());

@@ -83,6 +83,7 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     f_int_.assign(n, Vector3d::Zero());
     f_ext_.assign(n, Vector3d::Zero());
     f_damp_.assign(n, Vector3d::Zero());
+    rim_before_.resize(mesh_.rim_nodes.size());
 
     GasCavityParams g;
     g.initial_pressure = p.inflation_pressure + p.ambient_pressure;
@@ -118,11 +119,12 @@ double FeTyre::estimateCriticalStep() {
         for (std::size_t i = 0; i < n; ++i)
             if (!is_rim_[i]) q[i] = Vector3d(u(rng), u(rng), u(rng));
     }
+    std::vector<Vector3d> pe(n);
     auto forces = [&](const std::vector<Vector3d>& x, std::vector<Vector3d>& f) {
         std::fill(f.begin(), f.end(), Vector3d::Zero());
         hex_.accumulateInternalForces(x, f);
         membrane_.addInternalForces(x, f);
-        std::vector<Vector3d> pe(n, Vector3d::Zero());
+        std::fill(pe.begin(), pe.end(), Vector3d::Zero());
         gas_->addPressureForces(x, pe);
         for (std::size_t i = 0; i < n; ++i) f[i] -= pe[i];
     };
@@ -257,12 +259,8 @@ void FeTyre::substep(double dt, const RigidMotion& rim_end) {
         v_half_[i] = v_[i] + 0.5 * dt * a_[i];
         x_[i] += dt * v_half_[i];
     }
-    const std::vector<Vector3d> rim_before = [&] {
-        std::vector<Vector3d> b;
-        b.reserve(mesh_.rim_nodes.size());
-        for (int i : mesh_.rim_nodes) b.push_back(x_[i]);
-        return b;
-    }();
+    std::vector<Vector3d>& rim_before = rim_before_;  // no allocation in the step
+    for (std::size_t k = 0; k < mesh_.rim_nodes.size(); ++k) rim_before[k] = x_[mesh_.rim_nodes[k]];
     prescribeRim(rim_end);
     for (std::size_t k = 0; k < mesh_.rim_nodes.size(); ++k) {
         const int i = mesh_.rim_nodes[k];

@@ -179,6 +179,7 @@ private:
     std::vector<Eigen::Vector3d> x_, v_, a_, v_half_, f_int_, f_ext_, f_damp_;
     std::vector<double> m_, inv_m_;
     std::vector<Eigen::Vector3d> mode_;        // highest mode, power iteration's warm start
+    std::vector<Eigen::Vector3d> rim_before_;  // bead positions at the start of a step
     double dt_ = 0, dt_crit_ = 0;
     double strain_energy_ = 0, damping_dissipation_ = 0, rim_work_ = 0;
     double relax_damping_ = 0;                 // mass-proportional, 1/s (pre-launch only)

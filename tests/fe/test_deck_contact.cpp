@@ -208,53 +208,56 @@ TEST(DeckContactFriction, SlidingNodeDeceleratesAtMuGAndStopsAfterCoulombDistanc
     EXPECT_NEAR(rig.contact.frictionDissipation(), KE0, 1e-6 * KE0);
 }
 
+// A node resting on the deck (μ = 0.5, ξ = 0.2) and pushed along x by
+// F = 0.6·μW, ramped smoothly over 200 contact periods so that it follows
+// quasi-statically; run to 1.2 ramp times.
+struct StuckNode {
+    DeckContactParams p = [] {
+        DeckContactParams q = baseParams();
+        q.friction = 0.5;
+        q.damping_ratio = 0.2;
+        return q;
+    }();
+    double k = baseStiffness(p);
+    double W = kMass * kG, F = 0.6 * p.friction * W;
+    double T_ramp = 200.0 * 2.0 * kPi * std::sqrt(kMass / k);
+    Rig rig{{Eigen::Vector3d(0.0, 0.0, -W / k)}, {Eigen::Vector3d::Zero()}, kPenaltyStep, p};
+
+    StuckNode() {
+        const double F_ = F, T = T_ramp;
+        rig.applied = [F_, T](double t, std::size_t) {
+            const double s = t < T ? 0.5 * (1.0 - std::cos(kPi * t / T)) : 1.0;
+            return Eigen::Vector3d(F_ * s, 0.0, 0.0);
+        };
+        while (rig.t < 1.2 * T_ramp) rig.advance();
+    }
+};
+
 TEST(DeckContactFriction, PushBelowCoulombSticksOnTheStickSpring) {
-    // A tangential push F = 0.6·μW, ramped smoothly over 200 contact periods
-    // so that the node follows quasi-statically: it stays stuck, displaced
-    // F/k_t with k_t = 3/(2(2 − ν)(1 + ν))·k_N (Eq. 16), and nothing slips.
-    DeckContactParams p = baseParams();
-    p.friction = 0.5;
-    p.damping_ratio = 0.2;
-    const double k = baseStiffness(p);
-    const double W = kMass * kG, F = 0.6 * p.friction * W;
-    const double period = 2.0 * kPi * std::sqrt(kMass / k), T_ramp = 200.0 * period;
-    Rig rig({Eigen::Vector3d(0.0, 0.0, -W / k)}, {Eigen::Vector3d::Zero()}, kPenaltyStep, p);
-    rig.applied = [&](double t, std::size_t) {
-        const double s = t < T_ramp ? 0.5 * (1.0 - std::cos(kPi * t / T_ramp)) : 1.0;
-        return Eigen::Vector3d(F * s, 0.0, 0.0);
-    };
-    while (rig.t < 1.2 * T_ramp) rig.advance();
-    const double kt = stickRatio(p.poisson_ratio) * k;
+    // It stays stuck, displaced F/k_t with k_t = 3/(2(2 − ν)(1 + ν))·k_N
+    // (Eq. 16), and nothing slips.
+    StuckNode n;
+    const double kt = stickRatio(n.p.poisson_ratio) * n.k, F = n.F;
     // Residual oscillation of a ramp over 200 periods: ≪ 1e-3 of F/k_t.
-    EXPECT_NEAR(rig.x[0].x(), F / kt, 1e-3 * F / kt);
-    EXPECT_NEAR(rig.contact.stickDisplacement(0).x(), F / kt, 1e-3 * F / kt);
-    EXPECT_EQ(rig.contact.frictionDissipation(), 0.0);
-    EXPECT_NEAR(rig.last.force_on_deck.x(), F, 1e-3 * F);  // the deck takes the push
+    EXPECT_NEAR(n.rig.x[0].x(), F / kt, 1e-3 * F / kt);
+    EXPECT_NEAR(n.rig.contact.stickDisplacement(0).x(), F / kt, 1e-3 * F / kt);
+    EXPECT_EQ(n.rig.contact.frictionDissipation(), 0.0);
+    EXPECT_NEAR(n.rig.last.force_on_deck.x(), F, 1e-3 * F);  // the deck takes the push
 }
 
 TEST(DeckContactFriction, ARigidMoveCarriesTheStickSpringsAlong) {
-    // A stuck node holding a tangential push, then moved rigidly 0.25 m
-    // sideways (a tyre copied to its twin wheel): its stick spring keeps the
-    // same load; a move without moveRigidly would read as 0.25 m of slip.
-    DeckContactParams p = baseParams();
-    p.friction = 0.5;
-    p.damping_ratio = 0.2;
-    const double k = baseStiffness(p);
-    const double W = kMass * kG, F = 0.6 * p.friction * W;
-    const double period = 2.0 * kPi * std::sqrt(kMass / k), T_ramp = 200.0 * period;
-    Rig rig({Eigen::Vector3d(0.0, 0.0, -W / k)}, {Eigen::Vector3d::Zero()}, kPenaltyStep, p);
-    rig.applied = [&](double t, std::size_t) {
-        const double s = t < T_ramp ? 0.5 * (1.0 - std::cos(kPi * t / T_ramp)) : 1.0;
-        return Eigen::Vector3d(F * s, 0.0, 0.0);
-    };
-    while (rig.t < 1.2 * T_ramp) rig.advance();
-    const Eigen::Vector3d u = rig.contact.stickDisplacement(0);
+    // The stuck node moved rigidly 0.25 m sideways (a tyre copied to its
+    // twin wheel): its stick spring keeps the same load; a move without
+    // moveRigidly would read as 0.25 m of slip.
+    StuckNode n;
+    const Eigen::Vector3d u = n.rig.contact.stickDisplacement(0);
     const Eigen::Vector3d shift(0.0, 0.25, 0.0);
-    rig.contact.moveRigidly(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), shift);
-    rig.x[0] += shift;
-    for (int i = 0; i < 10; ++i) rig.advance();
-    EXPECT_NEAR((rig.contact.stickDisplacement(0) - u).norm(), 0.0, 1e-3 * u.norm());
-    EXPECT_EQ(rig.contact.frictionDissipation(), 0.0) << "no slip";
+    n.rig.contact.moveRigidly(Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero(), shift);
+    n.rig.x[0] += shift;
+    for (int i = 0; i < 10; ++i) n.rig.advance();
+    // 1e-3: the ramp's residual oscillation over ten steps, as above.
+    EXPECT_NEAR((n.rig.contact.stickDisplacement(0) - u).norm(), 0.0, 1e-3 * u.norm());
+    EXPECT_EQ(n.rig.contact.frictionDissipation(), 0.0) << "no slip";
 }
 
 TEST(DeckContactFriction, PushAboveCoulombSlidesUnderTheNetForce) {

@@ -54,9 +54,14 @@ TEST_F(InflatedTyre, AtRestTheRimCarriesNoNetForce) {
     const RigidMotion m = above(0.4);
     const Wrench w = t.advance(10 * t.step(), m, m);
     // The gas pushes the beads apart and the rim seat out, but it balances:
-    // net force below 1e-4 of the gas load on one bead (P times its area).
-    const double bead_load = t.status().pressure * 0.05 * 0.1;
-    EXPECT_LT(w.force.norm(), 1e-4 * bead_load) << w.force.transpose();
+    // net force below 1e-12 of the gas's axial load on one side of the cavity
+    // (gauge pressure times the annulus between the rim seat and the crown):
+    // round-off of a sum of about a thousand nodal loads (measured 5e-16).
+    const TyreGeometry& g = t.params().geometry;
+    const double R_in = g.outer_radius - g.tread_thickness;
+    const double bead_load = (t.status().pressure - t.params().ambient_pressure) * M_PI *
+                             (R_in * R_in - g.rim_radius * g.rim_radius);
+    EXPECT_LT(w.force.norm(), 1e-12 * bead_load) << w.force.transpose();
 }
 
 // The leapfrog energy (strain + gas + ½Σm·v₋·v₊) of a free vibration.
