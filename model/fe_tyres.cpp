@@ -21,6 +21,7 @@ fe::FeTyreParams feTyreParams(const ModelSpec& spec, std::size_t gear) {
     p.geometry.rim_width = f.rim_width;
     p.geometry.tread_thickness = f.tread_thickness;
     p.geometry.carcass_thickness = f.carcass_thickness;
+    p.geometry.bead_thickness = f.bead_thickness;
     p.geometry.elements_around = f.elements_around;
     p.geometry.elements_across = f.elements_across;
     p.geometry.elements_through = f.elements_through;
@@ -79,6 +80,23 @@ TyreCurve staticCurve(const fe::FeTyre& inflated, const std::vector<double>& fra
         c.load.push_back(t.pressTo(c.inflated_radius - d));
     }
     return c;
+}
+
+const std::vector<double>& calibrationFractions() {
+    static const std::vector<double> f = {0.03, 0.06, 0.10, 0.15, 0.20, 0.26, 0.32,
+                                          0.38, 0.44, 0.50, 0.56, 0.62, 0.68};
+    return f;
+}
+
+std::string feTyreKey(const fe::FeTyreParams& p) {
+    const fe::TyreGeometry& g = p.geometry;
+    return fmt::format(
+        "{} {} {} {} {} {} {} {} {} {} | {} {} {} {} {} | {} {} {} {} | {} {} {} {} {} {} {} {} {}",
+        g.outer_radius, g.rim_radius, g.section_width, g.rim_width, g.tread_thickness, g.carcass_thickness,
+        g.bead_thickness, g.elements_around, g.elements_across, g.elements_through, p.rubber.A, p.rubber.B,
+        p.rubber.nu, p.rubber.density, p.rubber_damping, p.fabric.youngs_modulus, p.fabric.poisson_ratio,
+        p.fabric.thickness, p.fabric.density, p.inflation_pressure, p.ambient_pressure, p.friction,
+        p.penalty_scale, p.stiffening, p.contact_thickness, p.contact_damping, p.step_safety, p.gravity);
 }
 
 }  // namespace catapult

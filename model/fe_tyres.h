@@ -3,6 +3,7 @@
 /// parameters from the model file, the wheels' motions as the FE tyres see
 /// them, and the static load–deflection curve that calibrates the reduced
 /// model's analytic tyre so that the two fidelities agree.
+#include <string>
 #include <vector>
 
 #include <Simbody.h>
@@ -32,5 +33,15 @@ struct TyreCurve {
     std::vector<double> deflection, load;  ///< m, N
 };
 TyreCurve staticCurve(const fe::FeTyre& inflated, const std::vector<double>& fractions);
+
+/// The fractions of the section height at which calibration presses the FE
+/// tyre: dense where the static loads are, on to 0.68, past the deepest
+/// deflection a default launch reaches at its release peak (about 0.65 on
+/// the nose tyres), so the reduced tyre never extrapolates in a launch.
+const std::vector<double>& calibrationFractions();
+
+/// A key naming an FE tyre by everything that shapes its static curve (two
+/// gears with equal keys have the same tyre: one calibration serves both).
+std::string feTyreKey(const fe::FeTyreParams& p);
 
 }  // namespace catapult

@@ -495,6 +495,7 @@ const Binding<FeTyreSpec>& binding<FeTyreSpec>() {
             .real("rim_width", &P::rim_width, "m", ge(0), le(2), "between the rim flanges (0: 0.7 of the section width)")
             .real("tread_thickness", &P::tread_thickness, "mm", gt(0), le(500), "rubber thickness at the crown")
             .real("carcass_thickness", &P::carcass_thickness, "mm", gt(0), le(500), "sidewall rubber thickness")
+            .real("bead_thickness", &P::bead_thickness, "mm", ge(0), le(500), "axial rubber thickness of each bead on the rim seat, tapering to the sidewall's at the widest point (0: carcass_thickness)")
             .integer("elements_around", &P::elements_around, 3, 2000, "hexahedra around the circumference")
             .integer("elements_across", &P::elements_across, 2, 500, "hexahedra along the section from bead to bead")
             .integer("elements_through", &P::elements_through, 1, 20, "hexahedra through the rubber thickness")

@@ -33,6 +33,7 @@ struct FeTyreSpec {
     double rim_width = 0.0;            ///< between the rim flanges, m (0: 0.7 of the section width)
     double tread_thickness = 0.020;    ///< rubber at the crown, m
     double carcass_thickness = 0.010;  ///< sidewall rubber, m
+    double bead_thickness = 0.0;       ///< each bead, axially, m (0: carcass_thickness)
     int elements_around = 72;         ///< converged to 1.4 % at rated deflection (tests/fe)
     int elements_across = 16;
     int elements_through = 1;

@@ -10,6 +10,8 @@
 #include <memory>
 #include <limits>
 #include <map>
+#include <mutex>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -231,31 +233,32 @@ struct Peaks {
     }
 };
 
-// An inflated FE tyre and its static curve, computed once per process for
-// each distinct tyre (the runs of a study share them).
-struct CalibratedTyre {
+// An inflated FE tyre, once per process for each distinct tyre, and its
+// static curve, pressed only when a run needs it (the runs of a study share
+// both). Guarded: the cases of a sweep may run on threads.
+struct CachedTyre {
     fe::FeTyre tyre;
-    TyreCurve curve;
+    std::optional<TyreCurve> curve;
 };
 
-const CalibratedTyre& calibratedTyre(const ModelSpec& spec, std::size_t gear) {
-    static std::map<std::string, std::unique_ptr<CalibratedTyre>> cache;
-    const fe::FeTyreParams p = feTyreParams(spec, gear);
-    const fe::TyreGeometry& g = p.geometry;
-    const std::string key = fmt::format(
-        "{} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {} {}", g.outer_radius, g.rim_radius,
-        g.section_width, g.rim_width, g.tread_thickness, g.carcass_thickness, g.elements_around, g.elements_across,
-        g.elements_through, p.rubber.A, p.rubber.B, p.rubber.nu, p.rubber.density, p.rubber_damping,
-        p.fabric.youngs_modulus, p.fabric.poisson_ratio, p.fabric.thickness, p.fabric.density, p.inflation_pressure,
-        p.friction, p.penalty_scale, p.stiffening, p.contact_thickness, p.gravity);
-    auto& slot = cache[key + fmt::format(" {} {} {}", p.contact_damping, p.step_safety, p.ambient_pressure)];
-    if (!slot) {
-        fe::FeTyre t = inflatedTyre(spec, gear);
-        // The curve over the working range, up to nearly half the section height.
-        TyreCurve c = staticCurve(t, {0.06, 0.12, 0.20, 0.28, 0.36, 0.44});
-        slot = std::make_unique<CalibratedTyre>(CalibratedTyre{std::move(t), std::move(c)});
-    }
+std::mutex tyre_cache_mutex;
+
+CachedTyre& cachedTyre(const ModelSpec& spec, std::size_t gear) {
+    static std::map<std::string, std::unique_ptr<CachedTyre>> cache;
+    std::lock_guard<std::mutex> lock(tyre_cache_mutex);
+    auto& slot = cache[feTyreKey(feTyreParams(spec, gear))];
+    if (!slot) slot = std::make_unique<CachedTyre>(CachedTyre{inflatedTyre(spec, gear), std::nullopt});
     return *slot;
+}
+
+TyreCurve cachedCurve(const ModelSpec& spec, std::size_t gear) {
+    CachedTyre& c = cachedTyre(spec, gear);
+    std::lock_guard<std::mutex> lock(tyre_cache_mutex);
+    // The run needs the curve only for the hook-up, whose static loads sit
+    // well inside the first 44 % of the section height (the FE tyres carry
+    // the launch itself): six presses instead of calibrate's thirteen.
+    if (!c.curve) c.curve = staticCurve(c.tyre, {0.06, 0.12, 0.20, 0.28, 0.36, 0.44});
+    return *c.curve;
 }
 
 // One FE tyre on its wheel, and the wheel's motion at the last exchange.
@@ -264,7 +267,48 @@ struct FeWheel {
     int wheel = 0;
     fe::FeTyre tyre;
     fe::RigidMotion m0;
+    HeldTyreLoad held;  // its load at rest on the deck after placing
 };
+
+// The FE tyres placed on the wheels of a solved hook-up: each a copy of its
+// gear's inflated tyre, placed just clear of the deck under its wheel and
+// pressed down to the hook-up's axle height. A wheel like one already placed
+// (the same tyre at the same height and attitude: the twin nose wheels, the
+// left and right mains of the symmetric aircraft) takes a copy of it.
+std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const ModelSpec& spec_in, const LaunchModel& m,
+                                  State& s) {
+    std::vector<FeWheel> fe;
+    m.system.realize(s, Stage::Velocity);
+    for (std::size_t g = 0; g < spec.gears.size(); ++g) {
+        const std::string key = feTyreKey(feTyreParams(spec_in, g));
+        for (int i = 0; i < spec.gears[g].wheels; ++i) {
+            FeWheel w{g, i, cachedTyre(spec_in, g).tyre, wheelMotion(m, s, g, i), {}};
+            const FeWheel* twin = nullptr;
+            for (const FeWheel& o : fe)
+                if (feTyreKey(feTyreParams(spec_in, o.gear)) == key && std::abs(o.m0.p.z() - w.m0.p.z()) < 1e-9 &&
+                    (o.m0.R - w.m0.R).norm() < 1e-9)
+                    twin = &o;
+            if (twin) {
+                w.tyre = twin->tyre;
+            } else {
+                fe::RigidMotion clear = w.m0;
+                clear.p.z() = w.tyre.inflatedRadius() + 5e-3;
+                w.tyre.moveRigidly(clear);
+                w.tyre.pressTo(w.m0.p.z());
+            }
+            w.tyre.moveRigidly(w.m0);
+            w.tyre.updateStableStep();  // loaded, it is stiffer than in the air
+            w.tyre.setTime(0.0);
+            const fe::Wrench W = w.tyre.advance(w.tyre.step(), w.m0, w.m0);
+            w.held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
+            w.held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
+            w.held.deck_load = w.tyre.status().deck_load;
+            w.held.nodes_in_contact = w.tyre.status().nodes_in_contact;
+            fe.push_back(std::move(w));
+        }
+    }
+    return fe;
+}
 
 double feEnergy(const std::vector<FeWheel>& fe) {
     double e = 0;
@@ -320,34 +364,73 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     const bool full = spec_in.simulation.fidelity == Fidelity::Full;
     ModelSpec spec = spec_in;
 
-    // Full fidelity: an inflated FE tyre per gear, and the analytic tyres of
-    // the hook-up calibrated from it (its static load-deflection curve from
+    // Full fidelity: an inflated FE tyre per gear, and the hook-up solved
+    // with analytic tyres that follow its static load-deflection curve (from
     // its inflated radius), so that the hook-up's gear loads are what the FE
-    // tyres carry when pressed to the same axle heights.
-    std::vector<fe::FeTyre> templates;
-    if (full) {
+    // tyres carry when pressed to the same axle heights. The curve is the
+    // model's <load_point> rows when it has them (written by `catapult
+    // calibrate`), else the FE tyre is pressed for it now. Rows that do not
+    // describe this FE tyre (its gear's FE load at the hook-up off the rows'
+    // by more than 2 %: the tyre edited since it was calibrated) are replaced
+    // by a fresh calibration, the hook-up solved again, and the run says so.
+    std::vector<std::string> setup_notes;
+    std::vector<char> calibrated(spec.gears.size(), 0);
+    auto calibrate = [&](std::size_t g) {
+        const TyreCurve c = cachedCurve(spec_in, g);
+        AnalyticTyreParams& t = spec.gears[g].tyre;
+        t.outer_radius = c.inflated_radius;
+        t.table_deflection = c.deflection;
+        t.table_load = c.load;
+        calibrated[g] = 1;
+    };
+    if (full)
         for (std::size_t g = 0; g < spec.gears.size(); ++g) {
-            const CalibratedTyre& c = calibratedTyre(spec, g);
-            templates.push_back(c.tyre);
-            AnalyticTyreParams& t = spec.gears[g].tyre;
-            t.outer_radius = c.curve.inflated_radius;
-            t.table_deflection = c.curve.deflection;
-            t.table_load = c.curve.load;
+            cachedTyre(spec_in, g);  // inflated once
+            if (spec.gears[g].tyre.table_deflection.size() < 2) calibrate(g);
         }
-    }
     const double calibration_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
     Hookup hook = solveHookup(spec);
-    const double hookup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - calibration_wall;
+    double hookup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - calibration_wall;
+    std::vector<FeWheel> fe;
+    double recalibration_wall = 0;
+    if (full) {
+        fe = placeFeTyres(spec, spec_in, *hook.model, hook.state);
+        hook.model->system.realize(hook.state, Stage::Dynamics);
+        const Snapshot at_rest = snapshot(*hook.model, hook.state);
+        std::vector<std::size_t> stale;
+        for (std::size_t g = 0; g < spec.gears.size(); ++g) {
+            double F = 0;
+            for (const FeWheel& w : fe)
+                if (w.gear == g) F += w.held.deck_load;
+            const double A = at_rest.gears[g].normal;
+            if (!calibrated[g] && std::abs(F - A) > 0.02 * A) {
+                stale.push_back(g);
+                setup_notes.push_back(fmt::format(
+                    "gear {}: the FE tyres carry {:.1f} kN at the hook-up where the model's load_point rows give {:.1f} kN; "
+                    "calibrated from the FE tyre for this run (catapult calibrate writes the rows)",
+                    spec.gears[g].name, F / 1e3, A / 1e3));
+            }
+        }
+        if (!stale.empty()) {
+            const auto r0 = std::chrono::steady_clock::now();
+            for (std::size_t g : stale) calibrate(g);
+            hook = solveHookup(spec);
+            fe = placeFeTyres(spec, spec_in, *hook.model, hook.state);
+            recalibration_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
+        }
+    }
     EventLog log;
     log.gear_liftoff.resize(spec.gears.size());
+    for (const std::string& n : setup_notes) log.note(0.0, n);
     const double x0 = hook.model->fuselage.getBodyOriginLocation(hook.state)[0];
     const double stroke_end_q = hook.shuttle_start + spec.catapult.power_stroke;
 
     BuildOptions opt = hook.model->options;
     if (full) {
         opt.fe_tyres = true;
-        for (const fe::FeTyre& t : templates) {
+        for (std::size_t g = 0; g < spec.gears.size(); ++g) {
+            const fe::FeTyre& t = cachedTyre(spec_in, g).tyre;
             opt.fe_free_mass.push_back(t.freeMass());
             opt.fe_free_spin_inertia.push_back(t.freeSpinInertia());
         }
@@ -364,47 +447,16 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     });
     State s = transferState(m, *hook.model, hook.state);
 
-    // The FE tyres on their wheels: each a copy of its gear's inflated tyre,
-    // placed just clear of the deck under its wheel and pressed down to the
-    // hook-up's axle height; their loads at rest are the first held loads.
-    std::vector<FeWheel> fe;
+    // The FE tyres' loads at rest are the first held loads.
     if (full) {
         m.system.realize(s, Stage::Velocity);
-        for (std::size_t g = 0; g < spec.gears.size(); ++g) {
-            for (int i = 0; i < spec.gears[g].wheels; ++i) {
-                FeWheel w{g, i, templates[g], wheelMotion(m, s, g, i)};
-                // A wheel like one already placed (the same tyre at the same
-                // height and attitude: the twin nose wheels, the left and right
-                // mains of the symmetric aircraft) takes a copy of it.
-                const FeWheel* twin = nullptr;
-                for (const FeWheel& o : fe)
-                    if (&calibratedTyre(spec_in, o.gear) == &calibratedTyre(spec_in, g) &&
-                        std::abs(o.m0.p.z() - w.m0.p.z()) < 1e-9 && (o.m0.R - w.m0.R).norm() < 1e-9)
-                        twin = &o;
-                if (twin) {
-                    w.tyre = twin->tyre;
-                } else {
-                    fe::RigidMotion clear = w.m0;
-                    clear.p.z() = spec.gears[g].tyre.outer_radius + 5e-3;
-                    w.tyre.moveRigidly(clear);
-                    w.tyre.pressTo(w.m0.p.z());
-                }
-                w.tyre.moveRigidly(w.m0);
-                w.tyre.updateStableStep();  // loaded, it is stiffer than in the air
-                w.tyre.setTime(0.0);
-                const fe::Wrench W = w.tyre.advance(w.tyre.step(), w.m0, w.m0);
-                HeldTyreLoad held;
-                held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
-                held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
-                held.deck_load = w.tyre.status().deck_load;
-                held.nodes_in_contact = w.tyre.status().nodes_in_contact;
-                m.gears[g]->setHeldLoad(s, i, held);
-                fe.push_back(std::move(w));
-            }
+        for (FeWheel& w : fe) {
+            w.m0 = wheelMotion(m, s, w.gear, w.wheel);  // the same pose: the state was copied
+            m.gears[w.gear]->setHeldLoad(s, w.wheel, w.held);
         }
     }
     const double fe_setup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
-                                 calibration_wall - hookup_wall;
+                                 calibration_wall - hookup_wall - recalibration_wall;
 
     RungeKuttaMersonIntegrator integ(m.system);
     integ.setAccuracy(spec.simulation.accuracy);
@@ -506,7 +558,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     // holding the previous step's wrench instead (a lag of H) made the stiff
     // bead-rim mode grow, at H = 0.1 ms within 0.16 s. The rims' paths always
     // aim at the wheels' actual poses plus one step, so no error accumulates.
-    double fe_wall = 0, t_exchange = 0;
+    double fe_wall = 0, t_exchange = 0, next_restep = 5e-3;
     long exchanges = 0;
     // ParaView output of the tyre meshes.
     std::unique_ptr<fe::VtkSeries> vtk;
@@ -554,8 +606,11 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                 m1[k] = w;
             }
             // The tyres stiffen under load: their stable step is estimated
-            // again every 10 ms (warm-started, about 2 % of the work).
-            const bool restep = ++exchanges % 20 == 0;
+            // again every 5 ms of simulated time (warm-started power
+            // iteration, about 2 % of the work).
+            ++exchanges;
+            const bool restep = adv.getTime() >= next_restep;
+            if (restep) next_restep = adv.getTime() + 5e-3;
             auto work = [&](std::size_t from, std::size_t step) {
                 for (std::size_t k = from; k < fe.size(); k += step) {
                     if (restep) fe[k].tyre.updateStableStep();
@@ -668,7 +723,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     S["simulated_time_s"] = sf.getTime();
     S["hookup_wall_time_s"] = hookup_wall;
     if (full) {
-        S["fe_calibration_wall_time_s"] = calibration_wall;
+        S["fe_calibration_wall_time_s"] = calibration_wall + recalibration_wall;
         S["fe_setup_wall_time_s"] = fe_setup_wall;
         S["fe_wall_time_s"] = fe_wall;
         S["fe_energy_J"] = eb.fe;

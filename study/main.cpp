@@ -76,16 +76,12 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
 int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet) {
     ModelDocument doc = ModelDocument::load(model);
     const ModelSpec spec = readModel(doc);
-    const std::vector<double> fractions = {0.03, 0.06, 0.10, 0.15, 0.20, 0.26, 0.32, 0.38, 0.44, 0.50};
     std::map<std::string, TyreCurve> done;  // the twin main gears share one tyre
     for (std::size_t g = 0; g < spec.gears.size(); ++g) {
-        const fe::FeTyreParams p = feTyreParams(spec, g);
-        const std::string key = fmt::format("{} {} {} {} {} {}", p.geometry.outer_radius, p.geometry.rim_radius,
-                                            p.geometry.section_width, p.geometry.tread_thickness,
-                                            p.geometry.carcass_thickness, p.inflation_pressure);
+        const std::string key = feTyreKey(feTyreParams(spec, g));
         if (!done.count(key)) {
             if (!quiet) std::cerr << "calibrating the " << spec.gears[g].name << " tyre...\n";
-            done[key] = staticCurve(inflatedTyre(spec, g), fractions);
+            done[key] = staticCurve(inflatedTyre(spec, g), calibrationFractions());
         }
         const TyreCurve& c = done[key];
         std::vector<std::string> rows;

@@ -55,8 +55,10 @@
     <tyre outer_radius="0.279 m" rim_radius="0.127 m" section_width="0.168 m" pressure="2.4 MPa"
           stiffness="2.5 MN/m" stiffening_deflection="0.05 m" damping="3 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.55 kg*m^2">
-      <!-- The FE tyre (full fidelity), A: 7.1 kg of rubber and fabric, 0.40 kg*m^2 of the 0.55 about the axle. -->
-      <fe tread_thickness="15 mm" carcass_thickness="8 mm" elements_around="72" elements_across="16" elements_through="1"/>
+      <!-- The FE tyre (full fidelity), A: 7.1 kg of rubber and fabric, 0.40 kg*m^2 of the 0.55 about the axle.
+           The beads (bead wire, filler and the lower sidewall over them) are twice the sidewall's thickness:
+           with 8 mm beads the sidewall rolled over the bead and crushed it at 62 % of the section height. -->
+      <fe tread_thickness="15 mm" carcass_thickness="8 mm" bead_thickness="16 mm" elements_around="72" elements_across="16" elements_through="1"/>
     </tyre>
   </gear>
 
@@ -75,7 +77,7 @@
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
       <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle. -->
-      <fe tread_thickness="20 mm" carcass_thickness="10 mm" elements_around="72" elements_across="16" elements_through="1"/>
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" elements_around="72" elements_across="16" elements_through="1"/>
     </tyre>
   </gear>
   <gear name="main_right" x="-0.825 m" y="-1.60 m" z="-0.30 m" length="1.272 m" rake="0 deg"
@@ -90,7 +92,7 @@
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
       <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle. -->
-      <fe tread_thickness="20 mm" carcass_thickness="10 mm" elements_around="72" elements_across="16" elements_through="1"/>
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" elements_around="72" elements_across="16" elements_through="1"/>
     </tyre>
   </gear>
 

@@ -111,15 +111,24 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
 double FeTyre::estimateCriticalStep() {
     const std::size_t n = x_.size();
     std::vector<Vector3d>& q = mode_;
-    std::vector<Vector3d> xp(n), xm(n), fp(n), fm(n);
-    if (q.size() != n) {
-        q.assign(n, Vector3d::Zero());
-        std::mt19937 rng(12345);
-        std::uniform_real_distribution<double> u(-1.0, 1.0);
-        for (std::size_t i = 0; i < n; ++i)
-            if (!is_rim_[i]) q[i] = Vector3d(u(rng), u(rng), u(rng));
-    }
-    std::vector<Vector3d> pe(n);
+    // Work arrays kept between calls: no allocation after the first.
+    std::vector<Vector3d>&xp = pi_x_, &fp = pi_f_, &f0 = pi_f0_, &pe = pi_pe_;
+    xp.resize(n);
+    fp.resize(n);
+    f0.resize(n);
+    pe.resize(n);
+    const bool warm = q.size() == n;
+    // A random start holds every mode. A warm start (the last mode) gets a
+    // random part of 1 % of it as well, so that a new stiffest mode elsewhere
+    // in the tyre (under the contact patch as the load grows) is found too.
+    std::mt19937 rng(12345 + power_estimates_++);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    if (!warm) q.assign(n, Vector3d::Zero());
+    double qmax0 = 0;
+    for (const Vector3d& qi : q) qmax0 = std::max(qmax0, qi.norm());
+    const double seed = warm ? 0.01 * qmax0 : 1.0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!is_rim_[i]) q[i] += seed * Vector3d(u(rng), u(rng), u(rng));
     auto forces = [&](const std::vector<Vector3d>& x, std::vector<Vector3d>& f) {
         std::fill(f.begin(), f.end(), Vector3d::Zero());
         hex_.accumulateInternalForces(x, f);
@@ -133,7 +142,17 @@ double FeTyre::estimateCriticalStep() {
         for (std::size_t i = 0; i < n; ++i) s += m_[i] * y[i].squaredNorm();
         return std::sqrt(s);
     };
+    // K·q by a forward difference from the present forces: one evaluation per
+    // iteration. The probe moves no node by more than 1e-7 of the tyre's
+    // size, so the truncation error (the forces' curvature times h) is about
+    // 1e-7 of λ, far below the tolerance.
+    forces(x_, f0);
     const double size = p_.geometry.outer_radius;
+    // Cold: a random start needs tens of iterations to shed the lower modes.
+    // Warm (the last mode, the tyre a little more loaded): a few iterations
+    // settle λ to 1e-5; λ from below, so the step is over-estimated by at
+    // most that much, well inside the safety factor.
+    const int min_iterations = warm ? 4 : 30;
     double lambda = 0;
     for (int it = 0; it < 1000; ++it) {
         const double qn = mnorm(q);
@@ -143,21 +162,18 @@ double FeTyre::estimateCriticalStep() {
             qmax = std::max(qmax, q[i].norm());
         }
         const double h = 1e-7 * size / qmax;
-        for (std::size_t i = 0; i < n; ++i) {
-            xp[i] = x_[i] + h * q[i];
-            xm[i] = x_[i] - h * q[i];
-        }
+        for (std::size_t i = 0; i < n; ++i) xp[i] = x_[i] + h * q[i];
         forces(xp, fp);
-        forces(xm, fm);
         double qKq = 0;
         for (std::size_t i = 0; i < n; ++i) {
-            const Vector3d Kq = (fp[i] - fm[i]) / (2 * h);
+            const Vector3d Kq = (fp[i] - f0[i]) / h;
             qKq += q[i].dot(Kq);
             q[i] = is_rim_[i] ? Vector3d::Zero() : Vector3d(Kq * inv_m_[i]);
         }
         const double previous = lambda;
         lambda = qKq;  // q is M-normalised
-        if (it > 30 && std::abs(lambda - previous) < 1e-6 * lambda) break;
+        last_power_iterations_ = it + 1;
+        if (it >= min_iterations && std::abs(lambda - previous) < 1e-5 * lambda) break;
     }
     if (!(lambda > 0)) throw std::runtime_error(p_.name + ": the stable step estimate failed");
     return 2.0 / std::sqrt(lambda);

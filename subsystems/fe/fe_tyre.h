@@ -138,6 +138,8 @@ public:
     /// vibration of the stiffest mode, for stability tests).
     void exciteHighestMode(double speed);
     double criticalStep() const { return dt_crit_; }
+    /// Power iterations the last stable-step estimate took.
+    int lastPowerIterations() const { return last_power_iterations_; }
     /// Eq. 5 estimates, L_min/c, for the rubber and the fabric alone, s.
     double rubberElementStep() const;
     double fabricElementStep() const;
@@ -179,6 +181,9 @@ private:
     std::vector<Eigen::Vector3d> x_, v_, a_, v_half_, f_int_, f_ext_, f_damp_;
     std::vector<double> m_, inv_m_;
     std::vector<Eigen::Vector3d> mode_;        // highest mode, power iteration's warm start
+    std::vector<Eigen::Vector3d> pi_x_, pi_f_, pi_f0_, pi_pe_;  // power iteration's work arrays
+    int last_power_iterations_ = 0;
+    unsigned power_estimates_ = 0;             // seeds the warm starts' random part
     std::vector<Eigen::Vector3d> rim_before_;  // bead positions at the start of a step
     double dt_ = 0, dt_crit_ = 0;
     double strain_energy_ = 0, damping_dissipation_ = 0, rim_work_ = 0;

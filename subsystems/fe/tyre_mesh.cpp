@@ -111,6 +111,10 @@ double rimWidth(const TyreGeometry& g) {
     return g.rim_width == 0.0 ? kDefaultRimWidthRatio * g.section_width : g.rim_width;
 }
 
+double beadThickness(const TyreGeometry& g) {
+    return g.bead_thickness == 0.0 ? g.carcass_thickness : g.bead_thickness;
+}
+
 void validateTyreGeometry(const TyreGeometry& g) {
     const double R = g.outer_radius, r = g.rim_radius, W = g.section_width;
     const double tt = g.tread_thickness, tc = g.carcass_thickness;
@@ -136,6 +140,9 @@ void validateTyreGeometry(const TyreGeometry& g) {
     if (!(tc < 0.5 * b))
         fail("carcass_thickness", num(tc) + " m is not < rim_width/2 (" + num(0.5 * b) +
                                       " m): the gas must reach the rim between the beads");
+    if (!(g.bead_thickness == 0.0 || (g.bead_thickness >= tc && g.bead_thickness < 0.5 * b)))
+        fail("bead_thickness", num(g.bead_thickness) + " m is not 0 or in [carcass_thickness (" +
+                                   num(tc) + " m), rim_width/2 (" + num(0.5 * b) + " m))");
     if (g.elements_around < 3)
         fail("elements_around", std::to_string(g.elements_around) + " is not >= 3 (a closed ring)");
     if (g.elements_across < 2)
@@ -158,7 +165,7 @@ TyreSection tyreSection(const TyreGeometry& g) {
     const double R = g.outer_radius, r = g.rim_radius, W = g.section_width;
     const double tc = g.carcass_thickness;
     s.rim_width = rimWidth(g);
-    s.inner_bead_z = 0.5 * s.rim_width - tc;
+    s.inner_bead_z = 0.5 * s.rim_width - beadThickness(g);
     s.outer = arcThrough(R, 0.5 * W, 0.5 * s.rim_width, r);
     s.inner = arcThrough(R - g.tread_thickness, 0.5 * W - tc, s.inner_bead_z, r);
     s.cavity_volume = kPi * (arcIntegral(s.inner) - 2.0 * r * r * s.inner_bead_z);

@@ -107,6 +107,11 @@ struct TyreGeometry {
     /// t_c, carcass (sidewall) thickness at the widest point, and the axial
     /// thickness of each bead; in (0, b/2). A: 10 mm for a 22×6.6-10.
     double carcass_thickness = 0.010;
+    /// t_b, axial thickness of each bead on the rim seat (the bead bundle and
+    /// the lower sidewall over it, thicker than the sidewall in a real tyre);
+    /// the inner contour runs from the widest point down to z_b = b/2 − t_b.
+    /// In [t_c, b/2); 0 selects t_c.
+    double bead_thickness = 0.0;
     /// N_θ, elements around the circumference; ≥ 3.
     int elements_around = 48;
     /// N_s, elements along the section contour from bead to bead; ≥ 2.
@@ -123,6 +128,9 @@ constexpr double kDefaultRimWidthRatio = 0.7;
 
 /// b: rim_width, or kDefaultRimWidthRatio·section_width when it is 0 (m).
 double rimWidth(const TyreGeometry& g);
+
+/// t_b: bead_thickness, or carcass_thickness when it is 0 (m).
+double beadThickness(const TyreGeometry& g);
 
 /// Throws std::invalid_argument naming the first offending attribute, its
 /// value and what is allowed ("attribute 'rim_radius': 0.3 m is not < ...").

@@ -196,6 +196,42 @@ TEST(TyreMeshSection, ArcsMeetTheTyreDimensions) {
     }
 }
 
+// Beads thicker than the sidewall (the default model's: twice): the rim
+// closure narrows to b/2 − t_b, the inner contour still passes through the
+// crown and the widest point, so the rubber thickens smoothly from the
+// sidewall down to the bead; the volumes stay the closed forms.
+TEST(TyreMeshSection, ThickBeadsNarrowTheRimClosureAndTaperIntoTheSidewall) {
+    TyreGeometry g = noseTyre();
+    g.tread_thickness = 0.015;
+    g.carcass_thickness = 0.008;
+    g.bead_thickness = 0.016;
+    const TyreSection s = tyreSection(g), thin = tyreSection([&] {
+        TyreGeometry t = g;
+        t.bead_thickness = 0;  // selects the carcass thickness
+        return t;
+    }());
+    EXPECT_NEAR(s.inner_bead_z, 0.5 * s.rim_width - 0.016, 1e-15);
+    EXPECT_NEAR(thin.inner_bead_z, 0.5 * s.rim_width - 0.008, 1e-15);
+    EXPECT_NEAR(s.inner.point(0.5 * kPi).y(), 0.5 * g.section_width - g.carcass_thickness, 1e-14);
+    EXPECT_NEAR(s.inner.point(s.inner.bead_angle).y(), s.inner_bead_z, 1e-14);
+    EXPECT_GT(s.rubber_volume, thin.rubber_volume);
+    EXPECT_LT(s.cavity_volume, thin.cavity_volume);
+    const Expected e = closedFormVolumes(g);
+    EXPECT_NEAR(s.cavity_volume, revolvedByQuadrature(s.inner, g.rim_radius, s.inner_bead_z), 1e-10 * e.cavity);
+    // Through-thickness length of the mesh lines from the bead up the
+    // sidewall: it falls from the bead's 16 mm to about the sidewall's 8 mm
+    // (at 16 across, lines 0–2 are the lower sidewall; it thickens again
+    // over the shoulder into the tread).
+    const TyreMesh m = generateTyreMesh(g);
+    auto thickness = [&](int i) { return (m.nodes[m.node(0, i, m.through)] - m.nodes[m.node(0, i, 0)]).norm(); };
+    EXPECT_NEAR(thickness(0), 0.016, 1e-12);
+    EXPECT_LT(thickness(1), thickness(0));
+    EXPECT_LT(thickness(2), thickness(1));
+    EXPECT_NEAR(thickness(2), 0.008, 0.001);
+    for (const auto& h : m.hexahedra)
+        for (double d : cornerJacobians(m.nodes, h)) ASSERT_GT(d, 0.0);
+}
+
 TEST(TyreMeshSection, ClosedFormVolumesMatchQuadrature) {
     for (const TyreGeometry& g : {noseTyre(), mainTyre()}) {
         const TyreSection s = tyreSection(g);
@@ -569,6 +605,9 @@ TEST(TyreMeshValidation, InvalidGeometryNamesTheAttributeAndWhatIsAllowed) {
         {[](TyreGeometry& g) { g.carcass_thickness = -1e-3; }, "carcass_thickness", "is not > 0"},
         {[](TyreGeometry& g) { g.carcass_thickness = 0.06; }, "carcass_thickness",
          "is not < rim_width/2"},
+        {[](TyreGeometry& g) { g.bead_thickness = -1e-3; }, "bead_thickness", "is not 0 or in [carcass_thickness"},
+        {[](TyreGeometry& g) { g.bead_thickness = 0.005; }, "bead_thickness", "is not 0 or in [carcass_thickness"},
+        {[](TyreGeometry& g) { g.bead_thickness = 0.0588; }, "bead_thickness", "rim_width/2"},
         {[](TyreGeometry& g) { g.elements_around = 2; }, "elements_around", "is not >= 3"},
         {[](TyreGeometry& g) { g.elements_across = 1; }, "elements_across", "is not >= 2"},
         {[](TyreGeometry& g) { g.elements_through = 0; }, "elements_through", "is not >= 1"},
