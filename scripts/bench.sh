@@ -4,7 +4,8 @@
 # time, then the run's own figures from summary.json and the rates derived
 # from them. Extra arguments go to `catapult run`. Then the FE kernels'
 # Google Benchmarks (ns per element per evaluation), and with
-# CATAPULT_BENCH_FULL=1 one full-fidelity launch with its FE/Simbody split.
+# CATAPULT_BENCH_FULL=1 one full-fidelity launch with its FE/Simbody split
+# (CATAPULT_BENCH_FULL_T_END=T: only up to T seconds).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 source scripts/setup.sh
@@ -103,7 +104,10 @@ fi
 if [[ "${CATAPULT_BENCH_FULL:-0}" == 1 ]]; then
     full="$tmp/full"
     t0=$(date +%s.%N)
-    build/catapult run data/models/uav20t.xml --fidelity full --quiet --out "$full"
+    # CATAPULT_BENCH_FULL_T_END=1.0 (say) times the first part of the launch only.
+    sets=()
+    [[ -n "${CATAPULT_BENCH_FULL_T_END:-}" ]] && sets=(--set "simulation@t_end=${CATAPULT_BENCH_FULL_T_END}")
+    build/catapult run data/models/uav20t.xml --fidelity full --quiet --out "$full" "${sets[@]}"
     t1=$(date +%s.%N)
     "$CATAPULT_PYTHON" - "$full/summary.json" "$t0" "$t1" <<'PY'
 import json, sys
@@ -116,6 +120,9 @@ print()
 print(f"full-fidelity launch: {wall:.1f} s process wall, {s.get('simulated_time_s')} s simulated")
 print(f"  FE tyres: inflation and calibration {fe_cal:.1f} s, placement {fe_setup:.1f} s, stepping {fe:.1f} s")
 print(f"  Simbody, coupling and outputs       {max(0.0, s.get('wall_time_s', wall) - fe_cal - fe_setup - fe):.1f} s")
+sim = s.get("simulated_time_s") or 0
+if sim > 0:
+    print(f"  FE stepping {fe / sim:.1f} s per simulated second (four tyres on two cores)")
 print(f"  FE step {s.get('fe_step_s')} s; end speed {s.get('end_speed_mps')} m/s")
 PY
 fi

@@ -2,10 +2,14 @@
 // coupling converges with its macro step.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <map>
 
 #include <gtest/gtest.h>
 
 #include "model/reader.h"
+#include "model/errors.h"
+#include "model/fe_tyres.h"
 #include "study/launch.h"
 
 namespace catapult {
@@ -33,6 +37,72 @@ TEST(FeCoupling, HalvingTheMacroStepChangesThePeakNoseLoadByLessThanOnePercent) 
     EXPECT_GT(nb, 2.0 * a.series.rows.front()[a.series.index("nlg_force_N")]) << "the window holds the load build-up";
     // The energy books close to a small fraction of the catapult's work so far.
     EXPECT_LT(*b.summary.at("energy_residual"), 1e-3);
+}
+
+// A model whose nose tyre rows are not its FE tyre's (30 % stiffer than
+// the FE tyre, as if the tyre had been edited after `catapult calibrate`):
+// the full run notices at the hook-up, calibrates from the FE tyre, solves
+// the hook-up again and says so; its FE tyres then carry what the hook-up
+// solved for, so the aircraft starts at rest.
+TEST(FeHookup, RowsThatDoNotDescribeTheFeTyreAreReplacedByACalibrationAndTheRunSaysSo) {
+    ModelDocument doc = ModelDocument::load(kModel);
+    doc.set("simulation@fidelity", "full");
+    doc.set("simulation@t_end", "2 ms");
+    // The FE nose tyre's own curve near its hook-up load, times 1.3.
+    doc.setRows("gear[nose]/tyre", "load_point",
+                {"deflection=\"0 mm\" load=\"0 kN\"", "deflection=\"22.8 mm\" load=\"29.3 kN\"",
+                 "deflection=\"39.5 mm\" load=\"63.7 kN\"", "deflection=\"57.8 mm\" load=\"107.6 kN\"",
+                 "deflection=\"76.0 mm\" load=\"157.9 kN\""});
+    doc.set("gear[nose]/tyre@load_radius", "0.2889 m");
+    const LaunchResult r = runLaunch(readModel(doc));
+    bool noted = false;
+    for (const std::string& e : r.events)
+        noted = noted || (e.find("gear nose: the FE tyres carry") != std::string::npos &&
+                          e.find("calibrated from the FE tyre") != std::string::npos);
+    EXPECT_TRUE(noted) << "the run says that it recalibrated the nose tyre";
+    for (const std::string& e : r.events) EXPECT_EQ(e.find("gear main"), std::string::npos) << e;
+    // At rest on its FE tyres: the fuselage barely moves in the first 2 ms.
+    const auto vz = r.series.column("vz_mps");
+    for (double v : vz) EXPECT_LT(std::abs(v), 2e-3);
+}
+
+// The full launch (FE tyres) against the reduced one whose analytic tyres
+// follow the FE tyres' static curves (what `catapult calibrate` writes):
+// through the stroke (separation near 2.75 s) and lift-off (3.0 s). The
+// issue's bounds: end speed within 1 %, peak gear loads within 10 %.
+TEST(FeLaunch, FullAndCalibratedReducedAgreeOnEndSpeedAndPeakGearLoads) {
+    const ModelSpec base = loadModel(kModel, {"simulation@t_end=3.1 s"});
+    ModelSpec reduced = base, full = base;
+    reduced.simulation.fidelity = Fidelity::Reduced;
+    full.simulation.fidelity = Fidelity::Full;
+    std::map<std::string, TyreCurve> curves;
+    for (std::size_t g = 0; g < base.gears.size(); ++g) {
+        const std::string key = feTyreKey(feTyreParams(base, g));
+        if (!curves.count(key)) curves[key] = staticCurve(inflatedTyre(base, g), calibrationFractions());
+        const TyreCurve& c = curves[key];
+        AnalyticTyreParams& t = reduced.gears[g].tyre;
+        t.outer_radius = c.inflated_radius;
+        t.table_deflection = c.deflection;
+        t.table_load = c.load;
+    }
+    const LaunchResult r = runLaunch(reduced), f = runLaunch(full);
+    for (const char* key : {"end_speed_mps", "max_nlg_force_N", "max_mlg_force_N", "release_time_s", "liftoff_time_s"}) {
+        ASSERT_TRUE(r.summary.at(key).has_value()) << key;
+        ASSERT_TRUE(f.summary.at(key).has_value()) << key;
+        std::printf("[ figures  ] %-16s reduced %12.5g  full %12.5g  (%+.2f %%)\n", key, *r.summary.at(key),
+                    *f.summary.at(key), 100.0 * (*f.summary.at(key) / *r.summary.at(key) - 1.0));
+    }
+    auto near = [&](const char* key, double tolerance) {
+        EXPECT_NEAR(*f.summary.at(key), *r.summary.at(key), tolerance * *r.summary.at(key)) << key;
+    };
+    near("end_speed_mps", 0.01);
+    near("max_nlg_force_N", 0.10);
+    near("max_mlg_force_N", 0.10);
+    // The same lumped release element in both: the release follows the same
+    // holdback load build-up (to 1 %), and both lift off within 0.1 s.
+    near("release_time_s", 0.01);
+    EXPECT_NEAR(*f.summary.at("liftoff_time_s"), *r.summary.at("liftoff_time_s"), 0.1);
+    EXPECT_LT(*f.summary.at("energy_residual"), 1e-3) << "the full launch closes its energy books";
 }
 
 }  // namespace

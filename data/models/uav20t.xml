@@ -57,8 +57,12 @@
           rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.55 kg*m^2">
       <!-- The FE tyre (full fidelity), A: 7.1 kg of rubber and fabric, 0.40 kg*m^2 of the 0.55 about the axle.
            The beads (bead wire, filler and the lower sidewall over them) are twice the sidewall's thickness:
-           with 8 mm beads the sidewall rolled over the bead and crushed it at 62 % of the section height. -->
-      <fe tread_thickness="15 mm" carcass_thickness="8 mm" bead_thickness="16 mm" elements_around="72" elements_across="16" elements_through="1"/>
+           with 8 mm beads the sidewall rolled over the bead and crushed it at 62 % of the section height.
+           Rubber hysteresis as stiffness-proportional damping, beta 2 us (A): 8 % of critical in the highest
+           resolved mode, under 0.1 % in the tyre's first modes (rubber's own loss, tan delta 0.1-0.2, is
+           more): without it, bead elements rolling at 30-50 m/s were crushed. -->
+      <fe tread_thickness="15 mm" carcass_thickness="8 mm" bead_thickness="16 mm" rubber_damping="2e-6 s"
+          elements_around="72" elements_across="16" elements_through="1"/>
     </tyre>
   </gear>
 
@@ -76,8 +80,11 @@
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
-      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle. -->
-      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" elements_around="72" elements_across="16" elements_through="1"/>
+      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping as the nose
+           tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
+           the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="2e-6 s"
+          elements_around="72" elements_across="24" elements_through="1"/>
     </tyre>
   </gear>
   <gear name="main_right" x="-0.825 m" y="-1.60 m" z="-0.30 m" length="1.272 m" rake="0 deg"
@@ -91,8 +98,11 @@
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
           rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
-      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle. -->
-      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" elements_around="72" elements_across="16" elements_through="1"/>
+      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping as the nose
+           tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
+           the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="2e-6 s"
+          elements_around="72" elements_across="24" elements_through="1"/>
     </tyre>
   </gear>
 

@@ -176,7 +176,12 @@ double FeTyre::estimateCriticalStep() {
         if (it >= min_iterations && std::abs(lambda - previous) < 1e-5 * lambda) break;
     }
     if (!(lambda > 0)) throw std::runtime_error(p_.name + ": the stable step estimate failed");
-    return 2.0 / std::sqrt(lambda);
+    // With stiffness-proportional damping β the highest mode has the damping
+    // ratio ξ = β·ω/2, and the central difference is stable up to
+    // Δt = (2/ω)·(√(1 + ξ²) − ξ) (Belytschko, Liu & Moran, Nonlinear Finite
+    // Elements, 6.2): at β = 2e-6 s about 8 % below the undamped 2/ω.
+    const double omega = std::sqrt(lambda), xi = 0.5 * p_.rubber_damping * omega;
+    return 2.0 / omega * (std::sqrt(1.0 + xi * xi) - xi);
 }
 
 void FeTyre::exciteHighestMode(double speed) {
@@ -238,6 +243,7 @@ void FeTyre::evaluateForces(double dt) {
     const Hex8ForceResult r = hex_.accumulateInternalForces(x_, f_int_);
     strain_energy_ = r.strain_energy + membrane_.addInternalForces(x_, f_int_);
     status_.min_det_F = r.min_det_F;
+    status_.min_det_F_element = r.min_det_F_element;
     if (r.min_det_F <= 0.0) {
         std::ostringstream m;
         m << p_.name << ": rubber element " << r.min_det_F_element << " inverted (det F = " << r.min_det_F

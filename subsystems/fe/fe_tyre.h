@@ -93,6 +93,7 @@ struct FeTyreStatus {
     double pressure = 0;       ///< gas, absolute, Pa
     double volume = 0;         ///< gas, m³
     double min_det_F = 1;      ///< smallest det F in the rubber
+    int min_det_F_element = -1;  ///< the hexahedron it is in
 };
 
 /// Copyable: an inflated tyre can be copied to the other wheels of its size.

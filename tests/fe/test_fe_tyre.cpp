@@ -102,6 +102,33 @@ TEST_F(InflatedTyre, StableStepSeparatesStableFromUnstable) {
     }
 }
 
+// With rubber damping (stiffness-proportional β) the critical step is the
+// damped one, (2/ω)(√(1 + ξ²) − ξ) with ξ = βω/2 of the stiffest mode. At
+// 0.95 of the undamped limit (stable without damping, 1.1 of the damped
+// limit) the damped tyre goes unstable; at 0.9 of the damped limit it does
+// not. (Tyres as built, before inflation: the stiffest mode is the same.)
+TEST(DampedTyre, StableStepAllowsForTheRubberDamping) {
+    FeTyreParams p = noseTyre();
+    const FeTyre undamped(p, above(0.4));
+    p.rubber_damping = 4e-6;
+    const FeTyre damped(p, above(0.4));
+    const double omega = 2.0 / undamped.criticalStep();
+    const double xi = 0.5 * p.rubber_damping * omega;
+    EXPECT_NEAR(damped.criticalStep(), undamped.criticalStep() * (std::sqrt(1 + xi * xi) - xi),
+                1e-3 * damped.criticalStep());
+    const double ratio = undamped.criticalStep() / damped.criticalStep();
+    ASSERT_GT(0.95 * ratio, 1.05) << "xi is large enough to tell the two limits apart";
+    const RigidMotion m = above(0.4);
+    auto run = [&](double fraction) {
+        FeTyre t = damped;
+        t.setStepFraction(fraction);
+        t.exciteHighestMode(0.1);
+        for (int i = 0; i < 20000; ++i) t.advance(t.step(), m, m);
+    };
+    EXPECT_NO_THROW(run(0.9));
+    EXPECT_THROW(run(0.95 * ratio), std::runtime_error);
+}
+
 // Load at a deflection of `fraction` of the section height (R − r_rim), on a
 // copy of an inflated tyre, pressed from above.
 double loadAt(const FeTyre& inflated, double fraction) {
