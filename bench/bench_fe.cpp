@@ -98,4 +98,21 @@ BENCHMARK(BM_Hex8DampingForces)
     ->Arg(static_cast<int>(Hex8Integration::FbarGauss2))
     ->Unit(benchmark::kMicrosecond);
 
+// Elastic and damping forces in one pass (what a tyre with rubber hysteresis
+// evaluates every step).
+void BM_Hex8ElasticAndDampingForces(benchmark::State& state) {
+    const Problem p = makeProblem();
+    const Hex8Block block(p.conn, p.X, MooneyRivlin{}, Hex8Integration::OnePointHourglass);
+    std::vector<Vector3d> f(p.X.size(), Vector3d::Zero()), fd(p.X.size(), Vector3d::Zero());
+    for (auto _ : state) {
+        for (Vector3d& fi : f) fi.setZero();
+        for (Vector3d& fi : fd) fi.setZero();
+        benchmark::DoNotOptimize(block.accumulateForces(p.x, p.v, 1e-5, f, fd));
+        benchmark::ClobberMemory();
+    }
+    setCounters(state, block.elementCount());
+    state.SetLabel("one-point + hourglass, fused");
+}
+BENCHMARK(BM_Hex8ElasticAndDampingForces)->Unit(benchmark::kMicrosecond);
+
 }  // namespace

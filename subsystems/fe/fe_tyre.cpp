@@ -240,7 +240,11 @@ void FeTyre::evaluateForces(double dt) {
     const std::size_t n = x_.size();
     std::fill(f_int_.begin(), f_int_.end(), Vector3d::Zero());
     std::fill(f_ext_.begin(), f_ext_.end(), Vector3d::Zero());
-    const Hex8ForceResult r = hex_.accumulateInternalForces(x_, f_int_);
+    std::fill(f_damp_.begin(), f_damp_.end(), Vector3d::Zero());
+    // The rubber's elastic and (with hysteresis) damping forces in one pass.
+    const Hex8ForceResult r = p_.rubber_damping > 0
+                                  ? hex_.accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_)
+                                  : hex_.accumulateInternalForces(x_, f_int_);
     strain_energy_ = r.strain_energy + membrane_.addInternalForces(x_, f_int_);
     status_.min_det_F = r.min_det_F;
     status_.min_det_F_element = r.min_det_F_element;
@@ -249,10 +253,6 @@ void FeTyre::evaluateForces(double dt) {
         m << p_.name << ": rubber element " << r.min_det_F_element << " inverted (det F = " << r.min_det_F
           << ") at t = " << status_.time << " s";
         throw std::runtime_error(m.str());
-    }
-    std::fill(f_damp_.begin(), f_damp_.end(), Vector3d::Zero());
-    if (p_.rubber_damping > 0) {
-        hex_.accumulateDampingForces(x_, v_half_, p_.rubber_damping, f_damp_);
     }
     if (relax_damping_ > 0)
         for (std::size_t i = 0; i < n; ++i)

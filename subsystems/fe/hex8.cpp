@@ -434,6 +434,133 @@ HEX8_ALWAYS_INLINE void onePointForces(const double (&M)[3][3], const double (&w
     }
 }
 
+// One element's kinematics under the one-point rule, shared by the force
+// and the damping kernels: its node coordinates, F at the centre and F⁻¹,
+// the hourglass sums ⅛Σₐh_αa·xₐ and Z_α = F⁻¹·(those).
+struct OnePointKinematics {
+    double xs[3][8];
+    double F[3][3];
+    double F_inv[3][3];
+    double J;
+    double hx[3][4];
+    double Z[3][4];
+};
+
+template <class Element>
+HEX8_ALWAYS_INLINE void onePointKinematics(const Element& el, const std::array<int, 8>& c,
+                                           const std::vector<Vector3d>& x, OnePointKinematics& k) {
+    gatherComponents(c, x, k.xs);
+    meanGradient(k.xs, el.grad, k.F);
+    k.J = inverseOf(k.F, k.F_inv);
+    hourglassSums(k.xs, k.hx);
+    multiply(k.F_inv, k.hx, k.Z);
+}
+
+// The element's internal forces (fs) and strain energy (returned, J).
+template <class Element>
+HEX8_ALWAYS_INLINE double onePointInternal(const Element& el, const OnePointKinematics& k,
+                                           const MooneyRivlinConstants& mr, double nu, double (&fs)[3][8]) {
+    const double (&F)[3][3] = k.F;
+    const double V = el.vol;
+    double C[3][3];
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = i; j < 3; ++j)
+            C[i][j] = C[j][i] = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
+    double S[3][3];
+    double U = V * mooneyRivlin(mr, C, S);
+    double M[3][3];
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = 0; j < 3; ++j)
+            M[i][j] = V * (F[i][0] * S[0][j] + F[i][1] * S[1][j] + F[i][2] * S[2][j]);
+
+    // Hourglass: Q = F⁻¹q, Q̃ = RᵀQ, w = F⁻ᵀ·R·∂U_hg/∂Q̃. With
+    // q_α = ⅛Σₐh_αa·xₐ − F·h_α (h_α = ⅛Σ_b h_αb·X_b), Z_α = F⁻¹·⅛Σₐh_αa·xₐ
+    // = Q_α + h_α, so Q̃_α = RᵀZ_α − Rᵀh_α (el.h_ref), and the force
+    // Σ_α(γ_αa·w_α − (w_α⊗Q_α)·Bₐ) is Σ_α(⅛h_αa·w_α − (w_α⊗Z_α)·Bₐ).
+    double Qt[3][4];
+    multiplyTransposed(el.frame, k.Z, Qt);
+#pragma GCC unroll 4
+    for (int alpha = 0; alpha < 4; ++alpha)
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) Qt[i][alpha] -= el.h_ref[i][alpha];
+    double dU[3][4];
+    U += hourglassEnergy(Qt, el.inv_half, nu, el.c_normal, el.c_shear, el.c_twist, dU);
+    double R_dU[3][4];
+    multiply(el.frame, dU, R_dU);
+    double w[3][4];
+    multiplyTransposed(k.F_inv, R_dU, w);
+    subtractOuterProducts(w, k.Z, M);
+    onePointForces(M, w, el.grad, fs);
+    return U;
+}
+
+// The element's damping forces (fs) at node velocities vs: the viscous
+// stress S_d = β(λ·tr(Ė)·1 + 2G·Ė), Ė = sym(FᵀḞ), and the hourglass
+// stiffness on the mode rates.
+template <class Element>
+HEX8_ALWAYS_INLINE void onePointDamping(const Element& el, const OnePointKinematics& k,
+                                        const double (&vs)[3][8], double two_G_beta, double lambda_beta,
+                                        double beta, double nu, double (&fs)[3][8]) {
+    const double (&F)[3][3] = k.F;
+    double F_dot[3][3];
+    meanGradient(vs, el.grad, F_dot);
+    double E_dot[3][3];
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = i; j < 3; ++j) {
+            const double FtFdot_ij = F[0][i] * F_dot[0][j] + F[1][i] * F_dot[1][j] + F[2][i] * F_dot[2][j];
+            const double FtFdot_ji = F[0][j] * F_dot[0][i] + F[1][j] * F_dot[1][i] + F[2][j] * F_dot[2][i];
+            E_dot[i][j] = E_dot[j][i] = 0.5 * (FtFdot_ij + FtFdot_ji);
+        }
+    double Sd[3][3];
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = 0; j < 3; ++j) Sd[i][j] = two_G_beta * E_dot[i][j];
+    const double vol = lambda_beta * (E_dot[0][0] + E_dot[1][1] + E_dot[2][2]);
+    Sd[0][0] += vol;
+    Sd[1][1] += vol;
+    Sd[2][2] += vol;
+    const double V = el.vol;
+    double M[3][3];
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = 0; j < 3; ++j)
+            M[i][j] = V * (F[i][0] * Sd[0][j] + F[i][1] * Sd[1][j] + F[i][2] * Sd[2][j]);
+
+    // As in the internal forces, Z_α = F⁻¹·⅛Σₐh_αa·xₐ = Q_α + h_α,
+    // so q̇_α − Ḟ·Q_α = ⅛Σₐh_αa·vₐ − Ḟ·Z_α.
+    double hv[3][4];
+    hourglassSums(vs, hv);
+    double FdotZ[3][4];
+    multiply(F_dot, k.Z, FdotZ);
+#pragma GCC unroll 4
+    for (int alpha = 0; alpha < 4; ++alpha)
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) hv[i][alpha] -= FdotZ[i][alpha];
+    // Q̇ = F⁻¹(q̇ − Ḟ·Q): zero for rigid rotation; Q̃̇ = A·(q̇ − Ḟ·Q), A = Rᵀ·F⁻¹.
+    double A[3][3];
+    frameTimesInverse(el.frame, k.F_inv, A);
+    double Qt_dot[3][4];
+    multiply(A, hv, Qt_dot);
+    double KQ_dot[3][4];
+    hourglassEnergy(Qt_dot, el.inv_half, nu, el.c_normal, el.c_shear, el.c_twist, KQ_dot);
+#pragma GCC unroll 4
+    for (int alpha = 0; alpha < 4; ++alpha)
+#pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) KQ_dot[i][alpha] *= beta;
+    double w[3][4];
+    multiplyTransposed(A, KQ_dot, w);
+    subtractOuterProducts(w, k.Z, M);
+    onePointForces(M, w, el.grad, fs);
+}
+
 std::string elementPrefix(int e) {
     std::ostringstream os;
     os << "Hex8Block: element " << e;
@@ -588,60 +715,18 @@ Hex8ForceResult Hex8Block::accumulateInternalForces(const std::vector<Vector3d>&
     if (integration_ == Hex8Integration::OnePointHourglass) {
         const MooneyRivlinParams& mp = material_.params();
         const MooneyRivlinConstants mr{mp.A, mp.B, material_.coefficientC(), material_.coefficientD()};
-        double xs[3][8];
+        OnePointKinematics k;
         double fs[3][8];
         for (int e = 0; e < n; ++e) {
             const OnePointElement& el = one_point_[e];
-            gatherComponents(conn_[e], x, xs);
-            double F[3][3];
-            meanGradient(xs, el.grad, F);
-            double F_inv[3][3];
-            const double J = inverseOf(F, F_inv);
-            const double min_det = std::min(J, minCornerDetF(xs, el.inv_det0));
+            onePointKinematics(el, conn_[e], x, k);
+            const double min_det = std::min(k.J, minCornerDetF(k.xs, el.inv_det0));
             if (min_det < result.min_det_F) {
                 result.min_det_F = min_det;
                 result.min_det_F_element = e;
             }
-            const double V = el.vol;
-            double C[3][3];
-            #pragma GCC unroll 8
-            for (int i = 0; i < 3; ++i)
-                #pragma GCC unroll 8
-                for (int j = i; j < 3; ++j)
-                    C[i][j] = C[j][i] = F[0][i] * F[0][j] + F[1][i] * F[1][j] + F[2][i] * F[2][j];
-            double S[3][3];
-            double U = V * mooneyRivlin(mr, C, S);
-            double M[3][3];
-            #pragma GCC unroll 8
-            for (int i = 0; i < 3; ++i)
-                #pragma GCC unroll 8
-                for (int j = 0; j < 3; ++j)
-                    M[i][j] = V * (F[i][0] * S[0][j] + F[i][1] * S[1][j] + F[i][2] * S[2][j]);
-
-            // Hourglass: Q = F⁻¹q, Q̃ = RᵀQ, w = F⁻ᵀ·R·∂U_hg/∂Q̃. With
-            // q_α = ⅛Σₐh_αa·xₐ − F·h_α (h_α = ⅛Σ_b h_αb·X_b), Z_α = F⁻¹·⅛Σₐh_αa·xₐ
-            // = Q_α + h_α, so Q̃_α = RᵀZ_α − Rᵀh_α (el.h_ref), and the force
-            // Σ_α(γ_αa·w_α − (w_α⊗Q_α)·Bₐ) is Σ_α(⅛h_αa·w_α − (w_α⊗Z_α)·Bₐ).
-            double hx[3][4];
-            hourglassSums(xs, hx);
-            double Z[3][4];
-            multiply(F_inv, hx, Z);
-            double Qt[3][4];
-            multiplyTransposed(el.frame, Z, Qt);
-#pragma GCC unroll 4
-            for (int alpha = 0; alpha < 4; ++alpha)
-#pragma GCC unroll 3
-                for (int i = 0; i < 3; ++i) Qt[i][alpha] -= el.h_ref[i][alpha];
-            double dU[3][4];
-            U += hourglassEnergy(Qt, el.inv_half, mp.nu, el.c_normal, el.c_shear, el.c_twist, dU);
-            double R_dU[3][4];
-            multiply(el.frame, dU, R_dU);
-            double w[3][4];
-            multiplyTransposed(F_inv, R_dU, w);
-            subtractOuterProducts(w, Z, M);
-            onePointForces(M, w, el.grad, fs);
+            result.strain_energy += onePointInternal(el, k, mr, mp.nu, fs);
             scatterComponents(conn_[e], fs, f_int);
-            result.strain_energy += U;
         }
         return result;
     }
@@ -672,6 +757,49 @@ Hex8ForceResult Hex8Block::accumulateInternalForces(const std::vector<Vector3d>&
         fbarForces(k, Pbar, alpha, grad_gp_[e], w, fe);
         scatterAdd(conn_[e], fe, f_int);
         result.strain_energy += U;
+    }
+    return result;
+}
+
+Hex8ForceResult Hex8Block::accumulateForces(const std::vector<Vector3d>& x, const std::vector<Vector3d>& v,
+                                            double beta, std::vector<Vector3d>& f_int,
+                                            std::vector<Vector3d>& f_damp) const {
+    if (integration_ != Hex8Integration::OnePointHourglass || beta == 0.0) {
+        const Hex8ForceResult r = accumulateInternalForces(x, f_int);
+        accumulateDampingForces(x, v, beta, f_damp);
+        return r;
+    }
+    checkSize(x.size(), "x");
+    checkSize(v.size(), "v");
+    checkSize(f_int.size(), "f_int");
+    checkSize(f_damp.size(), "f_damp");
+    if (!(beta >= 0.0)) {
+        std::ostringstream os;
+        os << "Hex8Block: damping beta = " << beta << " s is not >= 0";
+        throw std::invalid_argument(os.str());
+    }
+    Hex8ForceResult result;
+    const MooneyRivlinParams& mp = material_.params();
+    const MooneyRivlinConstants mr{mp.A, mp.B, material_.coefficientC(), material_.coefficientD()};
+    const double two_G_beta = 2.0 * material_.shearModulus() * beta;
+    const double lambda_beta = material_.lameLambda() * beta;
+    OnePointKinematics k;
+    double vs[3][8];
+    double fs[3][8];
+    const int n = elementCount();
+    for (int e = 0; e < n; ++e) {
+        const OnePointElement& el = one_point_[e];
+        onePointKinematics(el, conn_[e], x, k);
+        const double min_det = std::min(k.J, minCornerDetF(k.xs, el.inv_det0));
+        if (min_det < result.min_det_F) {
+            result.min_det_F = min_det;
+            result.min_det_F_element = e;
+        }
+        result.strain_energy += onePointInternal(el, k, mr, mp.nu, fs);
+        scatterComponents(conn_[e], fs, f_int);
+        gatherComponents(conn_[e], v, vs);
+        onePointDamping(el, k, vs, two_G_beta, lambda_beta, beta, mp.nu, fs);
+        scatterComponents(conn_[e], fs, f_damp);
     }
     return result;
 }
@@ -708,75 +836,14 @@ void Hex8Block::accumulateDampingForces(const std::vector<Vector3d>& x,
         const double nu = material_.params().nu;
         const double two_G_beta = 2.0 * G * beta;
         const double lambda_beta = lambda * beta;
-        double xs[3][8];
+        OnePointKinematics k;
         double vs[3][8];
         double fs[3][8];
         for (int e = 0; e < n; ++e) {
             const OnePointElement& el = one_point_[e];
-            gatherComponents(conn_[e], x, xs);
+            onePointKinematics(el, conn_[e], x, k);
             gatherComponents(conn_[e], v, vs);
-            double F[3][3];
-            double F_dot[3][3];
-            meanGradient(xs, el.grad, F);
-            meanGradient(vs, el.grad, F_dot);
-            double F_inv[3][3];
-            inverseOf(F, F_inv);
-            // Ė = sym(FᵀḞ), S_d = β(λ·tr(Ė)·1 + 2G·Ė).
-            double E_dot[3][3];
-            #pragma GCC unroll 8
-            for (int i = 0; i < 3; ++i)
-                #pragma GCC unroll 8
-                for (int j = i; j < 3; ++j) {
-                    const double FtFdot_ij = F[0][i] * F_dot[0][j] + F[1][i] * F_dot[1][j] + F[2][i] * F_dot[2][j];
-                    const double FtFdot_ji = F[0][j] * F_dot[0][i] + F[1][j] * F_dot[1][i] + F[2][j] * F_dot[2][i];
-                    E_dot[i][j] = E_dot[j][i] = 0.5 * (FtFdot_ij + FtFdot_ji);
-                }
-            double Sd[3][3];
-            #pragma GCC unroll 8
-            for (int i = 0; i < 3; ++i)
-                #pragma GCC unroll 8
-                for (int j = 0; j < 3; ++j) Sd[i][j] = two_G_beta * E_dot[i][j];
-            const double vol = lambda_beta * (E_dot[0][0] + E_dot[1][1] + E_dot[2][2]);
-            Sd[0][0] += vol;
-            Sd[1][1] += vol;
-            Sd[2][2] += vol;
-            const double V = el.vol;
-            double M[3][3];
-            #pragma GCC unroll 8
-            for (int i = 0; i < 3; ++i)
-                #pragma GCC unroll 8
-                for (int j = 0; j < 3; ++j)
-                    M[i][j] = V * (F[i][0] * Sd[0][j] + F[i][1] * Sd[1][j] + F[i][2] * Sd[2][j]);
-
-            // As in accumulateInternalForces, Z_α = F⁻¹·⅛Σₐh_αa·xₐ = Q_α + h_α,
-            // so q̇_α − Ḟ·Q_α = ⅛Σₐh_αa·vₐ − Ḟ·Z_α.
-            double hx[3][4];
-            double hv[3][4];
-            hourglassSums(xs, hx);
-            hourglassSums(vs, hv);
-            double Z[3][4];
-            multiply(F_inv, hx, Z);
-            double FdotZ[3][4];
-            multiply(F_dot, Z, FdotZ);
-#pragma GCC unroll 4
-            for (int alpha = 0; alpha < 4; ++alpha)
-#pragma GCC unroll 3
-                for (int i = 0; i < 3; ++i) hv[i][alpha] -= FdotZ[i][alpha];
-            // Q̇ = F⁻¹(q̇ − Ḟ·Q): zero for rigid rotation; Q̃̇ = A·(q̇ − Ḟ·Q), A = Rᵀ·F⁻¹.
-            double A[3][3];
-            frameTimesInverse(el.frame, F_inv, A);
-            double Qt_dot[3][4];
-            multiply(A, hv, Qt_dot);
-            double KQ_dot[3][4];
-            hourglassEnergy(Qt_dot, el.inv_half, nu, el.c_normal, el.c_shear, el.c_twist, KQ_dot);
-#pragma GCC unroll 4
-            for (int alpha = 0; alpha < 4; ++alpha)
-#pragma GCC unroll 3
-                for (int i = 0; i < 3; ++i) KQ_dot[i][alpha] *= beta;
-            double w[3][4];
-            multiplyTransposed(A, KQ_dot, w);
-            subtractOuterProducts(w, Z, M);
-            onePointForces(M, w, el.grad, fs);
+            onePointDamping(el, k, vs, two_G_beta, lambda_beta, beta, nu, fs);
             scatterComponents(conn_[e], fs, f_damp);
         }
         return;

@@ -165,6 +165,13 @@ public:
                                  const std::vector<Eigen::Vector3d>& v, double beta,
                                  std::vector<Eigen::Vector3d>& f_damp) const;
 
+    /// Both of the above in one pass (the one-point rule shares each
+    /// element's kinematics between them): the same results as
+    /// accumulateInternalForces followed by accumulateDampingForces.
+    Hex8ForceResult accumulateForces(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v,
+                                     double beta, std::vector<Eigen::Vector3d>& f_int,
+                                     std::vector<Eigen::Vector3d>& f_damp) const;
+
     /// Adds the lumped (row-sum) nodal masses mₐ = ρ·∫Nₐ dV₀ (kg) for density ρ
     /// (kg/m³) into m (nodeCount() entries). Row sum is exact in mass for any
     /// shape and equals the equal share ρV₀/8 for parallelepipeds.

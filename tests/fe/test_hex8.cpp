@@ -279,6 +279,27 @@ TEST_P(Hex8Scheme, DampingIsBetaTimesStiffnessTimesVelocityAtRest) {
     }
 }
 
+TEST_P(Hex8Scheme, OnePassForcesEqualTheElasticAndDampingPassesApart) {
+    const DeformedBlock d = deformedBlock();
+    const Hex8Block block(d.mesh.conn, d.mesh.X, MooneyRivlin{}, GetParam());
+    Nodes v;
+    for (std::size_t i = 0; i < d.x.size(); ++i) v.push_back(wobble(static_cast<int>(i) + 3));
+    const double beta = 2e-4;
+    Nodes fi = zeros(v.size()), fd = zeros(v.size()), gi = zeros(v.size()), gd = zeros(v.size());
+    const Hex8ForceResult a = block.accumulateInternalForces(d.x, fi);
+    block.accumulateDampingForces(d.x, v, beta, fd);
+    const Hex8ForceResult b = block.accumulateForces(d.x, v, beta, gi, gd);
+    // The same operations on the same numbers: equal to the last bit.
+    for (std::size_t i = 0; i < v.size(); ++i) {
+        EXPECT_EQ(fi[i], gi[i]) << "node " << i;
+        EXPECT_EQ(fd[i], gd[i]) << "node " << i;
+    }
+    EXPECT_EQ(a.strain_energy, b.strain_energy);
+    EXPECT_EQ(a.min_det_F, b.min_det_F);
+    EXPECT_EQ(a.min_det_F_element, b.min_det_F_element);
+    ASSERT_GT(maxNorm(gd), 0.0);
+}
+
 TEST_P(Hex8Scheme, DampingVanishesForRigidMotionAndDissipatesOtherwise) {
     const DeformedBlock d = deformedBlock();
     const Hex8Block block(d.mesh.conn, d.mesh.X, MooneyRivlin{}, GetParam());
