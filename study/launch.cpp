@@ -275,17 +275,17 @@ struct FeWheel {
 // pressed down to the hook-up's axle height. A wheel like one already placed
 // (the same tyre at the same height and attitude: the twin nose wheels, the
 // left and right mains of the symmetric aircraft) takes a copy of it.
-std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const ModelSpec& spec_in, const LaunchModel& m,
-                                  State& s) {
+std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, State& s) {
     std::vector<FeWheel> fe;
     m.system.realize(s, Stage::Velocity);
+    std::vector<std::string> keys;
+    for (std::size_t g = 0; g < spec.gears.size(); ++g) keys.push_back(feTyreKey(feTyreParams(spec, g)));
     for (std::size_t g = 0; g < spec.gears.size(); ++g) {
-        const std::string key = feTyreKey(feTyreParams(spec_in, g));
         for (int i = 0; i < spec.gears[g].wheels; ++i) {
-            FeWheel w{g, i, cachedTyre(spec_in, g).tyre, wheelMotion(m, s, g, i), {}};
+            FeWheel w{g, i, cachedTyre(spec, g).tyre, wheelMotion(m, s, g, i), {}};
             const FeWheel* twin = nullptr;
             for (const FeWheel& o : fe)
-                if (feTyreKey(feTyreParams(spec_in, o.gear)) == key && std::abs(o.m0.p.z() - w.m0.p.z()) < 1e-9 &&
+                if (keys[o.gear] == keys[g] && std::abs(o.m0.p.z() - w.m0.p.z()) < 1e-9 &&
                     (o.m0.R - w.m0.R).norm() < 1e-9)
                     twin = &o;
             if (twin) {
@@ -391,11 +391,11 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     const double calibration_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
     Hookup hook = solveHookup(spec);
-    double hookup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - calibration_wall;
+    const double hookup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() - calibration_wall;
     std::vector<FeWheel> fe;
     double recalibration_wall = 0;
     if (full) {
-        fe = placeFeTyres(spec, spec_in, *hook.model, hook.state);
+        fe = placeFeTyres(spec_in, *hook.model, hook.state);
         hook.model->system.realize(hook.state, Stage::Dynamics);
         const Snapshot at_rest = snapshot(*hook.model, hook.state);
         std::vector<std::size_t> stale;
@@ -416,7 +416,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             const auto r0 = std::chrono::steady_clock::now();
             for (std::size_t g : stale) calibrate(g);
             hook = solveHookup(spec);
-            fe = placeFeTyres(spec, spec_in, *hook.model, hook.state);
+            fe = placeFeTyres(spec_in, *hook.model, hook.state);
             recalibration_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
         }
     }
@@ -559,7 +559,6 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     // bead-rim mode grow, at H = 0.1 ms within 0.16 s. The rims' paths always
     // aim at the wheels' actual poses plus one step, so no error accumulates.
     double fe_wall = 0, t_exchange = 0, next_restep = 5e-3;
-    long exchanges = 0;
     // ParaView output of the tyre meshes.
     std::unique_ptr<fe::VtkSeries> vtk;
     std::vector<fe::VtkGrid> grids;
@@ -608,7 +607,6 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             // The tyres stiffen under load: their stable step is estimated
             // again every 5 ms of simulated time (warm-started power
             // iteration, about 2 % of the work).
-            ++exchanges;
             const bool restep = adv.getTime() >= next_restep;
             if (restep) next_restep = adv.getTime() + 5e-3;
             auto work = [&](std::size_t from, std::size_t step) {

@@ -61,9 +61,16 @@ TEST(FeHookup, RowsThatDoNotDescribeTheFeTyreAreReplacedByACalibrationAndTheRunS
                           e.find("calibrated from the FE tyre") != std::string::npos);
     EXPECT_TRUE(noted) << "the run says that it recalibrated the nose tyre";
     for (const std::string& e : r.events) EXPECT_EQ(e.find("gear main"), std::string::npos) << e;
-    // At rest on its FE tyres: the fuselage barely moves in the first 2 ms.
+    // At rest on its FE tyres, by the bound of a hook-up calibrated from
+    // them (the CLI's full-fidelity test): the CG's vertical acceleration
+    // below 1 % of g. Left on the stale rows the nose tyres would carry
+    // 28 kN less than the hook-up assumed (94.6 against 122.6 kN, as the run's
+    // note reports): 1.4 m/s² on the 20 t aircraft, 2.8 mm/s of climb speed
+    // after 2 ms, which the 2 mm/s bound rejects.
+    for (double a : r.series.column("az_mps2")) EXPECT_LT(std::abs(a), 0.098);
     const auto vz = r.series.column("vz_mps");
     for (double v : vz) EXPECT_LT(std::abs(v), 2e-3);
+    for (const std::string& e : r.events) std::printf("[ figures  ] %s\n", e.c_str());
 }
 
 // The full launch (FE tyres) against the reduced one whose analytic tyres

@@ -242,9 +242,7 @@ void FeTyre::evaluateForces(double dt) {
     std::fill(f_ext_.begin(), f_ext_.end(), Vector3d::Zero());
     std::fill(f_damp_.begin(), f_damp_.end(), Vector3d::Zero());
     // The rubber's elastic and (with hysteresis) damping forces in one pass.
-    const Hex8ForceResult r = p_.rubber_damping > 0
-                                  ? hex_.accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_)
-                                  : hex_.accumulateInternalForces(x_, f_int_);
+    const Hex8ForceResult r = hex_.accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_);
     strain_energy_ = r.strain_energy + membrane_.addInternalForces(x_, f_int_);
     status_.min_det_F = r.min_det_F;
     status_.min_det_F_element = r.min_det_F_element;

@@ -434,6 +434,23 @@ HEX8_ALWAYS_INLINE void onePointForces(const double (&M)[3][3], const double (&w
     }
 }
 
+// M = V·F·S: the element's first Piola stress times its reference volume
+// (the one-point rule's nodal forces are M·Bₐ plus the hourglass part).
+HEX8_ALWAYS_INLINE void volumeTimesFS(double V, const double (&F)[3][3], const double (&S)[3][3], double (&M)[3][3]) {
+    #pragma GCC unroll 8
+    for (int i = 0; i < 3; ++i)
+        #pragma GCC unroll 8
+        for (int j = 0; j < 3; ++j) M[i][j] = V * (F[i][0] * S[0][j] + F[i][1] * S[1][j] + F[i][2] * S[2][j]);
+}
+
+// A damping coefficient β must be ≥ 0 (NaN fails).
+void checkBeta(double beta) {
+    if (beta >= 0.0) return;
+    std::ostringstream os;
+    os << "Hex8Block: damping beta = " << beta << " s is not >= 0";
+    throw std::invalid_argument(os.str());
+}
+
 // One element's kinematics under the one-point rule, shared by the force
 // and the damping kernels: its node coordinates, F at the centre and F⁻¹,
 // the hourglass sums ⅛Σₐh_αa·xₐ and Z_α = F⁻¹·(those).
@@ -471,11 +488,7 @@ HEX8_ALWAYS_INLINE double onePointInternal(const Element& el, const OnePointKine
     double S[3][3];
     double U = V * mooneyRivlin(mr, C, S);
     double M[3][3];
-    #pragma GCC unroll 8
-    for (int i = 0; i < 3; ++i)
-        #pragma GCC unroll 8
-        for (int j = 0; j < 3; ++j)
-            M[i][j] = V * (F[i][0] * S[0][j] + F[i][1] * S[1][j] + F[i][2] * S[2][j]);
+    volumeTimesFS(V, F, S, M);
 
     // Hourglass: Q = F⁻¹q, Q̃ = RᵀQ, w = F⁻ᵀ·R·∂U_hg/∂Q̃. With
     // q_α = ⅛Σₐh_αa·xₐ − F·h_α (h_α = ⅛Σ_b h_αb·X_b), Z_α = F⁻¹·⅛Σₐh_αa·xₐ
@@ -526,13 +539,8 @@ HEX8_ALWAYS_INLINE void onePointDamping(const Element& el, const OnePointKinemat
     Sd[0][0] += vol;
     Sd[1][1] += vol;
     Sd[2][2] += vol;
-    const double V = el.vol;
     double M[3][3];
-    #pragma GCC unroll 8
-    for (int i = 0; i < 3; ++i)
-        #pragma GCC unroll 8
-        for (int j = 0; j < 3; ++j)
-            M[i][j] = V * (F[i][0] * Sd[0][j] + F[i][1] * Sd[1][j] + F[i][2] * Sd[2][j]);
+    volumeTimesFS(el.vol, F, Sd, M);
 
     // As in the internal forces, Z_α = F⁻¹·⅛Σₐh_αa·xₐ = Q_α + h_α,
     // so q̇_α − Ḟ·Q_α = ⅛Σₐh_αa·vₐ − Ḟ·Z_α.
@@ -764,6 +772,7 @@ Hex8ForceResult Hex8Block::accumulateInternalForces(const std::vector<Vector3d>&
 Hex8ForceResult Hex8Block::accumulateForces(const std::vector<Vector3d>& x, const std::vector<Vector3d>& v,
                                             double beta, std::vector<Vector3d>& f_int,
                                             std::vector<Vector3d>& f_damp) const {
+    checkBeta(beta);
     if (integration_ != Hex8Integration::OnePointHourglass || beta == 0.0) {
         const Hex8ForceResult r = accumulateInternalForces(x, f_int);
         accumulateDampingForces(x, v, beta, f_damp);
@@ -773,11 +782,6 @@ Hex8ForceResult Hex8Block::accumulateForces(const std::vector<Vector3d>& x, cons
     checkSize(v.size(), "v");
     checkSize(f_int.size(), "f_int");
     checkSize(f_damp.size(), "f_damp");
-    if (!(beta >= 0.0)) {
-        std::ostringstream os;
-        os << "Hex8Block: damping beta = " << beta << " s is not >= 0";
-        throw std::invalid_argument(os.str());
-    }
     Hex8ForceResult result;
     const MooneyRivlinParams& mp = material_.params();
     const MooneyRivlinConstants mr{mp.A, mp.B, material_.coefficientC(), material_.coefficientD()};
@@ -810,11 +814,7 @@ void Hex8Block::accumulateDampingForces(const std::vector<Vector3d>& x,
     checkSize(x.size(), "x");
     checkSize(v.size(), "v");
     checkSize(f_damp.size(), "f_damp");
-    if (!(beta >= 0.0)) {
-        std::ostringstream os;
-        os << "Hex8Block: damping beta = " << beta << " s is not >= 0";
-        throw std::invalid_argument(os.str());
-    }
+    checkBeta(beta);
     if (beta == 0.0) return;
     const double lambda = material_.lameLambda();
     const double G = material_.shearModulus();
