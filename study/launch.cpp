@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
-#include <memory>
 #include <limits>
+#include <memory>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -235,30 +235,58 @@ struct Peaks {
 
 // An inflated FE tyre, once per process for each distinct tyre, and its
 // static curve, pressed only when a run needs it (the runs of a study share
-// both). Guarded: the cases of a sweep may run on threads.
+// both). Distinct tyres are inflated and pressed at the same time on
+// different threads (the nose and main tyres on the two cores); the cases of
+// a sweep may ask for the same one at once: it is made once (std::call_once)
+// and the others wait for it.
 struct CachedTyre {
-    fe::FeTyre tyre;
+    std::once_flag inflated, pressed;
+    std::optional<fe::FeTyre> tyre;
     std::optional<TyreCurve> curve;
 };
 
-std::mutex tyre_cache_mutex;
-
 CachedTyre& cachedTyre(const ModelSpec& spec, std::size_t gear) {
+    static std::mutex mutex;
     static std::map<std::string, std::unique_ptr<CachedTyre>> cache;
-    std::lock_guard<std::mutex> lock(tyre_cache_mutex);
-    auto& slot = cache[feTyreKey(feTyreParams(spec, gear))];
-    if (!slot) slot = std::make_unique<CachedTyre>(CachedTyre{inflatedTyre(spec, gear), std::nullopt});
-    return *slot;
+    CachedTyre* c = nullptr;
+    {
+        std::lock_guard<std::mutex> lock(mutex);
+        auto& slot = cache[feTyreKey(feTyreParams(spec, gear))];
+        if (!slot) slot = std::make_unique<CachedTyre>();
+        c = slot.get();
+    }
+    std::call_once(c->inflated, [&] { c->tyre.emplace(inflatedTyre(spec, gear)); });
+    return *c;
 }
 
-TyreCurve cachedCurve(const ModelSpec& spec, std::size_t gear) {
+const TyreCurve& cachedCurve(const ModelSpec& spec, std::size_t gear) {
     CachedTyre& c = cachedTyre(spec, gear);
-    std::lock_guard<std::mutex> lock(tyre_cache_mutex);
     // The run needs the curve only for the hook-up, whose static loads sit
     // well inside the first 44 % of the section height (the FE tyres carry
     // the launch itself): six presses instead of calibrate's thirteen.
-    if (!c.curve) c.curve = staticCurve(c.tyre, {0.06, 0.12, 0.20, 0.28, 0.36, 0.44});
+    std::call_once(c.pressed, [&] { c.curve = staticCurve(*c.tyre, {0.06, 0.12, 0.20, 0.28, 0.36, 0.44}); });
     return *c.curve;
+}
+
+// Runs job(i) for i in [0, n) on up to two threads (this one and another:
+// the machine's two cores), rethrowing the first exception.
+template <class Job>
+void onTwoCores(std::size_t n, const Job& job) {
+    auto every_other = [&](std::size_t from) {
+        for (std::size_t i = from; i < n; i += 2) job(i);
+    };
+    if (n < 2) {
+        every_other(0);
+        return;
+    }
+    std::future<void> other = std::async(std::launch::async, every_other, 1);
+    try {
+        every_other(0);
+    } catch (...) {
+        other.wait();
+        throw;
+    }
+    other.get();
 }
 
 // One FE tyre on its wheel, and the wheel's motion at the last exchange.
@@ -268,44 +296,70 @@ struct FeWheel {
     fe::FeTyre tyre;
     fe::RigidMotion m0;
     HeldTyreLoad held;  // its load at rest on the deck after placing
+    double off_deck_since = -1;  // since when no node has touched the deck, s (−1: on it)
+    double spin_lag = std::numeric_limits<double>::quiet_NaN();  // FeTyre::spinLag at the last exchange, rad/s
 };
+
+// In the air a tyre is carried rigidly by its wheel (FeTyre::freeze) once
+// none of its nodes has touched the deck for kAirborneBeforeCarry and its
+// tread is kCarryClearance clear of the deck, at an instant when it spins
+// with its rim (its torsional swing against the rim, set going when the
+// tread lets go of the deck, passes through zero): frozen then, the tyre's
+// spin stays its own and its rim's. It is integrated again as soon as it
+// comes within kThawClearance (at 5 m/s of descent still 30 coupling steps
+// away). After lift-off this saves the integration of tyres whose loads are
+// their weight and inertia.
+constexpr double kAirborneBeforeCarry = 0.02;  // s
+constexpr double kCarryClearance = 0.03;       // m
+constexpr double kThawClearance = 0.015;       // m
 
 // The FE tyres placed on the wheels of a solved hook-up: each a copy of its
 // gear's inflated tyre, placed just clear of the deck under its wheel and
 // pressed down to the hook-up's axle height. A wheel like one already placed
 // (the same tyre at the same height and attitude: the twin nose wheels, the
-// left and right mains of the symmetric aircraft) takes a copy of it.
+// left and right mains of the symmetric aircraft) takes a copy of it; the
+// distinct ones are pressed at the same time on the two cores.
 std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, State& s) {
     std::vector<FeWheel> fe;
     m.system.realize(s, Stage::Velocity);
     std::vector<std::string> keys;
     for (std::size_t g = 0; g < spec.gears.size(); ++g) keys.push_back(feTyreKey(feTyreParams(spec, g)));
+    std::vector<std::size_t> twin_of;  // per wheel: the first wheel like it
     for (std::size_t g = 0; g < spec.gears.size(); ++g) {
         for (int i = 0; i < spec.gears[g].wheels; ++i) {
-            FeWheel w{g, i, cachedTyre(spec, g).tyre, wheelMotion(m, s, g, i), {}};
-            const FeWheel* twin = nullptr;
-            for (const FeWheel& o : fe)
+            FeWheel w{g, i, *cachedTyre(spec, g).tyre, wheelMotion(m, s, g, i), {}};
+            std::size_t twin = fe.size();
+            for (std::size_t k = 0; k < fe.size() && twin == fe.size(); ++k) {
+                const FeWheel& o = fe[k];
                 if (keys[o.gear] == keys[g] && std::abs(o.m0.p.z() - w.m0.p.z()) < 1e-9 &&
                     (o.m0.R - w.m0.R).norm() < 1e-9)
-                    twin = &o;
-            if (twin) {
-                w.tyre = twin->tyre;
-            } else {
-                fe::RigidMotion clear = w.m0;
-                clear.p.z() = w.tyre.inflatedRadius() + 5e-3;
-                w.tyre.moveRigidly(clear);
-                w.tyre.pressTo(w.m0.p.z());
+                    twin = twin_of[k];
             }
-            w.tyre.moveRigidly(w.m0);
-            w.tyre.updateStableStep();  // loaded, it is stiffer than in the air
-            w.tyre.setTime(0.0);
-            const fe::Wrench W = w.tyre.advance(w.tyre.step(), w.m0, w.m0);
-            w.held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
-            w.held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
-            w.held.deck_load = w.tyre.status().deck_load;
-            w.held.nodes_in_contact = w.tyre.status().nodes_in_contact;
+            twin_of.push_back(twin);
             fe.push_back(std::move(w));
         }
+    }
+    std::vector<std::size_t> distinct;
+    for (std::size_t k = 0; k < fe.size(); ++k)
+        if (twin_of[k] == k) distinct.push_back(k);
+    onTwoCores(distinct.size(), [&](std::size_t j) {
+        FeWheel& w = fe[distinct[j]];
+        fe::RigidMotion clear = w.m0;
+        clear.p.z() = w.tyre.inflatedRadius() + 5e-3;
+        w.tyre.moveRigidly(clear);
+        w.tyre.pressTo(w.m0.p.z());
+    });
+    for (std::size_t k = 0; k < fe.size(); ++k) {
+        FeWheel& w = fe[k];
+        if (twin_of[k] != k) w.tyre = fe[twin_of[k]].tyre;
+        w.tyre.moveRigidly(w.m0);
+        w.tyre.updateStableStep();  // loaded, it is stiffer than in the air
+        w.tyre.setTime(0.0);
+        const fe::Wrench W = w.tyre.advance(w.tyre.step(), w.m0, w.m0);
+        w.held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
+        w.held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
+        w.held.deck_load = w.tyre.status().deck_load;
+        w.held.nodes_in_contact = w.tyre.status().nodes_in_contact;
     }
     return fe;
 }
@@ -376,18 +430,32 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     std::vector<std::string> setup_notes;
     std::vector<char> calibrated(spec.gears.size(), 0);
     auto calibrate = [&](std::size_t g) {
-        const TyreCurve c = cachedCurve(spec_in, g);
+        const TyreCurve& c = cachedCurve(spec_in, g);
         AnalyticTyreParams& t = spec.gears[g].tyre;
         t.outer_radius = c.inflated_radius;
         t.table_deflection = c.deflection;
         t.table_load = c.load;
         calibrated[g] = 1;
     };
-    if (full)
+    if (full) {
+        // Each distinct tyre inflated (and pressed, if the model has no rows
+        // for it) once, the distinct ones at the same time.
+        std::vector<std::size_t> distinct;
+        std::vector<std::string> seen;
         for (std::size_t g = 0; g < spec.gears.size(); ++g) {
-            cachedTyre(spec_in, g);  // inflated once
-            if (spec.gears[g].tyre.table_deflection.size() < 2) calibrate(g);
+            const std::string key = feTyreKey(feTyreParams(spec_in, g));
+            if (std::find(seen.begin(), seen.end(), key) != seen.end()) continue;
+            seen.push_back(key);
+            distinct.push_back(g);
         }
+        onTwoCores(distinct.size(), [&](std::size_t j) {
+            const std::size_t g = distinct[j];
+            cachedTyre(spec_in, g);
+            if (spec_in.gears[g].tyre.table_deflection.size() < 2) cachedCurve(spec_in, g);
+        });
+        for (std::size_t g = 0; g < spec.gears.size(); ++g)
+            if (spec.gears[g].tyre.table_deflection.size() < 2) calibrate(g);
+    }
     const double calibration_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
 
     Hookup hook = solveHookup(spec);
@@ -430,7 +498,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     if (full) {
         opt.fe_tyres = true;
         for (std::size_t g = 0; g < spec.gears.size(); ++g) {
-            const fe::FeTyre& t = cachedTyre(spec_in, g).tyre;
+            const fe::FeTyre& t = *cachedTyre(spec_in, g).tyre;
             opt.fe_free_mass.push_back(t.freeMass());
             opt.fe_free_spin_inertia.push_back(t.freeSpinInertia());
         }
@@ -611,8 +679,13 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             if (restep) next_restep = adv.getTime() + 5e-3;
             auto work = [&](std::size_t from, std::size_t step) {
                 for (std::size_t k = from; k < fe.size(); k += step) {
-                    if (restep) fe[k].tyre.updateStableStep();
-                    W[k] = fe[k].tyre.advance(H, fe[k].m0, m1[k]);
+                    fe::FeTyre& tyre = fe[k].tyre;
+                    if (tyre.carried()) {
+                        W[k] = tyre.carry(H, m1[k]);
+                        continue;
+                    }
+                    if (restep) tyre.updateStableStep();
+                    W[k] = tyre.advance(H, fe[k].m0, m1[k]);
                 }
             };
             try {
@@ -634,6 +707,37 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                 contact[fe[k].gear] += held.nodes_in_contact;
                 m.gears[fe[k].gear]->setHeldLoad(adv, fe[k].wheel, held);
                 fe[k].m0 = m1[k];
+            }
+            // Tyres in the air are carried rigidly; near the deck integrated again.
+            const double t_end_step = adv.getTime() + H;
+            for (FeWheel& w : fe) {
+                const std::string name = fmt::format("{} tyre {}", spec.gears[w.gear].name, w.wheel + 1);
+                if (w.tyre.carried()) {
+                    if (w.tyre.deckClearance() < kThawClearance) {
+                        w.tyre.thaw();
+                        w.off_deck_since = t_end_step;
+                        log.note(t_end_step, fmt::format("{} integrated again ({:.1f} mm above the deck)", name,
+                                                         1e3 * w.tyre.deckClearance()));
+                    }
+                    continue;
+                }
+                if (w.tyre.status().nodes_in_contact > 0) {
+                    w.off_deck_since = -1;
+                    w.spin_lag = std::numeric_limits<double>::quiet_NaN();
+                    continue;
+                }
+                if (w.off_deck_since < 0) w.off_deck_since = t_end_step;
+                const double clearance = w.tyre.deckClearance();
+                const double lag = w.tyre.spinLag();
+                const bool in_step = lag * w.spin_lag <= 0;  // through zero since the last exchange
+                w.spin_lag = lag;
+                if (t_end_step - w.off_deck_since >= kAirborneBeforeCarry && clearance > kCarryClearance &&
+                    in_step) {
+                    const double vibration = w.tyre.freeze();
+                    log.note(t_end_step, fmt::format("{} carried rigidly ({:.0f} mm above the deck; its vibration, "
+                                                     "{:.2f} J, counted as dissipated)",
+                                                     name, 1e3 * clearance, vibration));
+                }
             }
             // Lift-off: a gear whose tyres have left the deck, at the coupling
             // step's resolution.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -110,6 +111,25 @@ TEST(FeLaunch, FullAndCalibratedReducedAgreeOnEndSpeedAndPeakGearLoads) {
     near("release_time_s", 0.01);
     EXPECT_NEAR(*f.summary.at("liftoff_time_s"), *r.summary.at("liftoff_time_s"), 0.1);
     EXPECT_LT(*f.summary.at("energy_residual"), 1e-3) << "the full launch closes its energy books";
+    // In the air each tyre is carried rigidly by its wheel, after its gear's
+    // lift-off, and none comes back near the deck before 3.1 s.
+    auto eventTime = [&](const std::string& what) {
+        for (const std::string& e : f.events)
+            if (e.find(what) != std::string::npos) return std::stod(e);
+        return -1.0;
+    };
+    for (const char* gear : {"nose", "main_left", "main_right"}) {
+        const double liftoff = eventTime(std::string("liftoff ") + gear);
+        ASSERT_GT(liftoff, 0.0) << gear;
+        const double carried = eventTime(std::string(gear) + " tyre 1 carried rigidly");
+        EXPECT_GT(carried, liftoff + 0.02 - 1e-9) << gear << ": 20 ms after its tyres left the deck";
+        EXPECT_LT(carried, 3.1) << gear;
+    }
+    EXPECT_GT(eventTime("nose tyre 2 carried rigidly"), 0.0);
+    for (const std::string& e : f.events) {
+        EXPECT_EQ(e.find("integrated again"), std::string::npos) << e;
+        if (e.find("carried rigidly") != std::string::npos) std::printf("[ figures  ] %s\n", e.c_str());
+    }
 }
 
 }  // namespace

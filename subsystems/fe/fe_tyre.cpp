@@ -313,6 +313,7 @@ void FeTyre::substep(double dt, const RigidMotion& rim_end) {
 }
 
 Wrench FeTyre::advance(double H, const RigidMotion& m0, const RigidMotion& m1) {
+    if (carried_) throw std::logic_error(p_.name + ": advance() on a frozen tyre (thaw it first)");
     const int steps = std::max(1, static_cast<int>(std::ceil(H / dt_ - 1e-9)));
     const double h = H / steps;
     Wrench mean;
@@ -343,6 +344,96 @@ void FeTyre::moveRigidly(const RigidMotion& at) {
     if (contact_) contact_->moveRigidly(dR, rim_.p, at.p);
     rim_ = at;
     evaluateForces(dt_);
+}
+
+double FeTyre::freeze() {
+    const double before = energies().kinetic;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+        v_[i] = rim_.v + rim_.w.cross(x_[i] - rim_.p);
+        v_half_[i] = v_[i];
+        a_[i].setZero();
+    }
+    const double vibration = before - energies().kinetic;
+    damping_dissipation_ += vibration;
+    carried_ = true;
+    return vibration;
+}
+
+void FeTyre::thaw() {
+    if (!carried_) return;
+    carried_ = false;
+    evaluateForces(dt_);
+}
+
+Wrench FeTyre::carry(double H, const RigidMotion& m1) {
+    if (!carried_) throw std::logic_error(p_.name + ": carry() on a tyre that is not frozen");
+    if (!(H > 0)) throw std::invalid_argument(p_.name + ": carry() needs a step H > 0");
+    // Momentum, angular momentum about the rim's centre, mass and centre of
+    // mass of the free nodes (the beads' inertia is the wheel's).
+    struct Moments {
+        Vector3d P = Vector3d::Zero(), L = Vector3d::Zero(), cm = Vector3d::Zero();
+        double m = 0, kinetic = 0;
+    };
+    auto moments = [&](const Vector3d& c) {
+        Moments s;
+        for (std::size_t i = 0; i < x_.size(); ++i) {
+            if (is_rim_[i]) continue;
+            s.P += m_[i] * v_[i];
+            s.L += m_[i] * (x_[i] - c).cross(v_[i]);
+            s.cm += m_[i] * x_[i];
+            s.m += m_[i];
+            s.kinetic += 0.5 * m_[i] * v_[i].squaredNorm();
+        }
+        s.cm /= s.m;
+        return s;
+    };
+    const RigidMotion m0 = rim_;
+    const Moments s0 = moments(m0.p);
+    const Matrix3d dR = m1.R * m0.R.transpose();
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+        x_[i] = dR * (x_[i] - m0.p) + m1.p;
+        v_[i] = m1.v + m1.w.cross(x_[i] - m1.p);
+        v_half_[i] = v_[i];
+    }
+    if (contact_) contact_->moveRigidly(dR, m0.p, m1.p);
+    rim_ = m1;
+    status_.time += H;
+    const Moments s1 = moments(m1.p);
+    // Newton on the tyre: ΔP/H = F_rim + m·g; about the moving centre c,
+    // ΔL_c/H + v_c × P = M_rim + (x_cm − c) × m·g (all over the step).
+    const Vector3d weight(0, 0, -s0.m * p_.gravity);
+    const Vector3d F_rim = (s1.P - s0.P) / H - weight;
+    const Vector3d v_c = 0.5 * (m0.v + m1.v), P_mid = 0.5 * (s0.P + s1.P);
+    const Vector3d arm = 0.5 * ((s0.cm - m0.p) + (s1.cm - m1.p));
+    Vector3d M_rim = (s1.L - s0.L) / H + v_c.cross(P_mid) - arm.cross(weight);
+    const Vector3d axle = m1.R.col(2);
+    M_rim -= M_rim.dot(axle) * axle;
+    // The rim's work on the rigid tyre: the change of its kinetic and
+    // potential energy.
+    rim_work_ += s1.kinetic - s0.kinetic + s0.m * p_.gravity * (s1.cm.z() - s0.cm.z());
+    Wrench w;
+    w.force = -F_rim;
+    w.moment = -M_rim;
+    return w;
+}
+
+double FeTyre::deckClearance() const {
+    double gap = std::numeric_limits<double>::infinity();
+    for (int i : mesh_.tread_nodes) gap = std::min(gap, x_[i].z() - p_.deck.height(x_[i].x()));
+    return gap;
+}
+
+double FeTyre::spinLag() const {
+    const Vector3d axle = rim_.R.col(2);
+    double L = 0, I = 0;
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+        if (is_rim_[i]) continue;
+        const Vector3d d = x_[i] - rim_.p;
+        const Vector3d r = d - d.dot(axle) * axle;
+        L += m_[i] * r.cross(v_[i] - rim_.v).dot(axle);
+        I += m_[i] * r.squaredNorm();
+    }
+    return rim_.w.dot(axle) - L / I;
 }
 
 void FeTyre::relaxAtRest(double max_duration) {

@@ -128,6 +128,31 @@ public:
     /// tread's contact history.
     void moveRigidly(const RigidMotion& at);
 
+    /// In the air the tyre can be carried rigidly by its wheel instead of
+    /// integrated: its shape is frozen as it is (the gas, the strain and the
+    /// tread's contact history with it) and every node moves with the rim.
+    /// freeze() starts it: the kinetic energy of the tyre's vibration about
+    /// the rigid motion of its rim (the part the rubber's hysteresis would
+    /// damp out) is counted as dissipated and returned (J). thaw() resumes
+    /// the integration from the frozen shape moving rigidly.
+    double freeze();
+    void thaw();
+    bool carried() const { return carried_; }
+    /// A carried tyre moved rigidly from its rim's pose now to m1 (after H):
+    /// the mean wrench of the tyre on the wheel over the step is its weight
+    /// and the change of its momentum, −(ΔP/H + m·g), and about the wheel
+    /// centre the change of its angular momentum, except the spin about the
+    /// axle: the rim keeps the tyre's spin (nothing in the air torques it),
+    /// and that part of the inertia held one step late would make the
+    /// wheel's spin unstable (the tyre has several times the rim's inertia).
+    Wrench carry(double H, const RigidMotion& m1);
+    /// Height of the lowest tread node above the deck, m.
+    double deckClearance() const;
+    /// The rim's spin about the axle less the tyre's mean spin (its angular
+    /// momentum about the axle over its moment of inertia), rad/s: the
+    /// sidewalls' torsional swing of the tyre against its rim.
+    double spinLag() const;
+
     /// Re-estimate the critical step in the current state (the stiffness
     /// grows with inflation and load); warm-started from the last mode.
     void updateStableStep();
@@ -189,6 +214,7 @@ private:
     double dt_ = 0, dt_crit_ = 0;
     double strain_energy_ = 0, damping_dissipation_ = 0, rim_work_ = 0;
     double relax_damping_ = 0;                 // mass-proportional, 1/s (pre-launch only)
+    bool carried_ = false;                     // frozen, moved rigidly with the rim
     FeTyreStatus status_;
     RigidMotion rim_;                          // the rim's current motion
 };

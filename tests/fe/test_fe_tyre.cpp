@@ -129,6 +129,112 @@ TEST(DampedTyre, StableStepAllowsForTheRubberDamping) {
     EXPECT_THROW(run(0.95 * ratio), std::runtime_error);
 }
 
+// A tyre carried rigidly by its wheel in the air (FeTyre::freeze/carry):
+// its wrench on the wheel is its weight and the change of its momentum,
+// −m(a + g·ẑ), and the gyroscopic moment of its spin when the axle turns,
+// without the spin's own inertia about the axle.
+class CarriedTyre : public ::testing::Test {
+protected:
+    void SetUp() override {
+        FeTyreParams p = noseTyre();
+        p.gravity = 9.81;
+        tyre_ = std::make_unique<FeTyre>(p, above(0.4));
+        m_ = tyre_->freeMass();
+    }
+    std::unique_ptr<FeTyre> tyre_;
+    double m_ = 0;
+};
+
+TEST_F(CarriedTyre, AcceleratedItLoadsTheWheelWithItsWeightAndInertia) {
+    FeTyre& t = *tyre_;
+    EXPECT_NEAR(t.freeze(), 0.0, 1e-12) << "at rest: no vibration to count as dissipated";
+    EXPECT_TRUE(t.carried());
+    EXPECT_THROW(t.advance(1e-4, above(0.4), above(0.4)), std::logic_error);
+    const Eigen::Vector3d a(3.0, 0.0, 2.0);
+    const double H = 1e-4;
+    RigidMotion m = above(0.4);
+    Wrench w;
+    for (int k = 0; k < 50; ++k) {
+        m.p += H * m.v + 0.5 * H * H * a;
+        m.v += H * a;
+        w = t.carry(H, m);
+    }
+    // The lumped masses sum to the mass exactly; the moment is round-off
+    // about the axisymmetric tyre's centre.
+    const Eigen::Vector3d expected = -m_ * (a + Eigen::Vector3d(0, 0, 9.81));
+    EXPECT_LT((w.force - expected).norm(), 1e-9 * expected.norm()) << w.force.transpose();
+    EXPECT_LT(w.moment.norm(), 1e-9 * expected.norm() * 0.3) << w.moment.transpose();
+    EXPECT_NEAR(t.time(), 50 * H, 1e-15);
+    // The rim's work on it is the change of its kinetic and potential energy.
+    const FeTyreEnergies e = t.energies();
+    const double v2 = m.v.squaredNorm();
+    EXPECT_NEAR(e.rim_work, 0.5 * m_ * v2 + m_ * 9.81 * (m.p.z() - 0.4), 1e-9 * m_ * v2);
+}
+
+TEST_F(CarriedTyre, SpinningItKeepsItsSpinAndTurningItsAxleNeedsTheGyroscopicMoment) {
+    FeTyre& t = *tyre_;
+    // Spin about the axle (rad/s), its rate (rad/s², which the rim's own
+    // inertia must take), the axle's turn rate about G z (rad/s).
+    double spin = 250.0;
+    const double spin_rate = 2000.0, q = 0.5, H = 1e-4;
+    RigidMotion m = above(0.4);
+    m.w = spin * m.R.col(2);
+    t.moveRigidly(m);
+    t.freeze();
+    Wrench w;
+    for (int k = 0; k < 20; ++k) {
+        const Eigen::Matrix3d turn = Eigen::AngleAxisd(q * H, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        const Eigen::Vector3d axle = turn * m.R.col(2);
+        m.R = turn * Eigen::AngleAxisd((spin + 0.5 * spin_rate * H) * H, m.R.col(2)).toRotationMatrix() * m.R;
+        spin += spin_rate * H;
+        m.w = spin * axle + Eigen::Vector3d(0, 0, q);
+        w = t.carry(H, m);
+    }
+    // The rim's moment on the tyre is dL/dt = Ω × L, L = I·ω·axle; the
+    // tyre's on the wheel is its negative.
+    const Eigen::Vector3d axle = m.R.col(2);
+    const Eigen::Vector3d gyro = -Eigen::Vector3d(0, 0, q).cross(t.freeSpinInertia() * spin * axle);
+    ASSERT_GT(t.freeSpinInertia() * spin_rate, 0.5 * gyro.norm()) << "the spin's inertia would show";
+    EXPECT_NEAR(w.moment.dot(axle), 0.0, 1e-9 * gyro.norm()) << "the spin is the rim's";
+    EXPECT_LT((w.moment - gyro).norm(), 0.01 * gyro.norm()) << w.moment.transpose() << " vs " << gyro.transpose();
+    // Its weight, and no net force from the spin (the shape is axisymmetric
+    // to round-off).
+    EXPECT_LT((w.force - Eigen::Vector3d(0, 0, -m_ * 9.81)).norm(), 1e-6 * m_ * 9.81) << w.force.transpose();
+}
+
+TEST_F(CarriedTyre, ItsSpinLagIsTheRimsSpinLessItsOwn) {
+    FeTyre& t = *tyre_;
+    RigidMotion m = above(0.4);
+    m.w = 250.0 * m.R.col(2);
+    t.moveRigidly(m);
+    EXPECT_NEAR(t.spinLag(), 0.0, 1e-9 * 250.0) << "spinning with its rim";
+    // The rim turns at 251 rad/s for a hundredth of an explicit step: the
+    // free nodes still spin at 250 rad/s but for what the beads' pull adds
+    // in it (of order the step squared: 0.07 rad/s over a whole step).
+    const double H = 0.01 * t.step();
+    RigidMotion m0 = m, m1 = m;
+    m0.w = m1.w = 251.0 * m.R.col(2);
+    m1.R = Eigen::AngleAxisd(251.0 * H, m.R.col(2)).toRotationMatrix() * m.R;
+    t.advance(H, m0, m1);
+    EXPECT_NEAR(t.spinLag(), 1.0, 1e-3);
+}
+
+TEST_F(CarriedTyre, AVibratingTyreFrozenLosesItsVibrationToDissipationAndThawedIntegratesOn) {
+    FeTyre& t = *tyre_;
+    t.exciteHighestMode(0.5);
+    const FeTyreEnergies before = t.energies();
+    const double vibration = t.freeze();
+    EXPECT_GT(vibration, 0.0);
+    EXPECT_NEAR(vibration, before.kinetic, 1e-12 * before.kinetic) << "the rim is at rest: all of it";
+    const FeTyreEnergies after = t.energies();
+    EXPECT_NEAR(after.total() + after.dissipated, before.total() + before.dissipated,
+                1e-12 * (before.total() + before.dissipated + 1.0));
+    t.thaw();
+    EXPECT_FALSE(t.carried());
+    EXPECT_NO_THROW(t.advance(1e-4, above(0.4), above(0.4)));
+    EXPECT_GT(t.deckClearance(), 0.1) << "0.4 m up, the tyre's 0.28 m radius";
+}
+
 // Load at a deflection of `fraction` of the section height (R − r_rim), on a
 // copy of an inflated tyre, pressed from above.
 double loadAt(const FeTyre& inflated, double fraction) {
