@@ -34,7 +34,7 @@ struct FeTyreSpec {
     double tread_thickness = 0.020;    ///< rubber at the crown, m
     double carcass_thickness = 0.010;  ///< sidewall rubber, m
     double bead_thickness = 0.0;       ///< each bead, axially, m (0: carcass_thickness)
-    int elements_around = 72;         ///< converged to 1.4 % at rated deflection (tests/fe)
+    int elements_around = 72;         ///< converged to 1.2 % at rated deflection (tests/fe)
     int elements_across = 16;
     int elements_through = 1;
     fe::MooneyRivlinParams rubber;

@@ -298,7 +298,23 @@ struct FeWheel {
     HeldTyreLoad held;  // its load at rest on the deck after placing
     double off_deck_since = -1;  // since when no node has touched the deck, s (−1: on it)
     double spin_lag = std::numeric_limits<double>::quiet_NaN();  // FeTyre::spinLag at the last exchange, rad/s
+    int image_of = -1;  // while its wheel moves as the mirror image of that one's: not integrated
 };
+
+// Whether two wheel motions are mirror images through the plane y = 0 of G,
+// to 1e-9 (m, m/s, rad/s and in the rotation matrix): far above the
+// round-off of a symmetric run (its lateral motion stays near 1e-15 m),
+// far below anything that loads a tyre.
+bool mirrorImages(const fe::RigidMotion& a, const fe::RigidMotion& b) {
+    const fe::RigidMotion m = fe::FeTyre::mirrored(a);
+    constexpr double tol = 1e-9;
+    return (m.p - b.p).norm() < tol && (m.v - b.v).norm() < tol && (m.w - b.w).norm() < tol &&
+           (m.R - b.R).norm() < tol;
+}
+
+std::string wheelName(const ModelSpec& spec, const FeWheel& w) {
+    return fmt::format("{} tyre {}", spec.gears[w.gear].name, w.wheel + 1);
+}
 
 // In the air a tyre is carried rigidly by its wheel (FeTyre::freeze) once
 // none of its nodes has touched the deck for kAirborneBeforeCarry and its
@@ -319,7 +335,7 @@ constexpr double kThawClearance = 0.015;       // m
 // (the same tyre at the same height and attitude: the twin nose wheels, the
 // left and right mains of the symmetric aircraft) takes a copy of it; the
 // distinct ones are pressed at the same time on the two cores.
-std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, State& s) {
+std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, State& s, bool mirror) {
     std::vector<FeWheel> fe;
     m.system.realize(s, Stage::Velocity);
     std::vector<std::string> keys;
@@ -361,13 +377,35 @@ std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, S
         w.held.deck_load = w.tyre.status().deck_load;
         w.held.nodes_in_contact = w.tyre.status().nodes_in_contact;
     }
+    // Mirror pairs: a wheel whose motion is the image of an earlier one's
+    // with the same, mirror-symmetric tyre becomes that tyre's image.
+    if (!mirror) return fe;
+    for (std::size_t j = 0; j < fe.size(); ++j) {
+        for (std::size_t k = 0; k < j; ++k) {
+            bool taken = fe[k].image_of >= 0;
+            for (const FeWheel& o : fe) taken = taken || o.image_of == static_cast<int>(k);
+            if (taken || keys[fe[k].gear] != keys[fe[j].gear] || !fe[k].tyre.mirrorSymmetric() ||
+                !mirrorImages(fe[k].m0, fe[j].m0))
+                continue;
+            fe[j].tyre.mirrorFrom(fe[k].tyre);
+            fe[j].image_of = static_cast<int>(k);
+            const fe::Wrench W = fe::FeTyre::mirrored(fe::Wrench{
+                Eigen::Vector3d(fe[k].held.force[0], fe[k].held.force[1], fe[k].held.force[2]),
+                Eigen::Vector3d(fe[k].held.moment[0], fe[k].held.moment[1], fe[k].held.moment[2])});
+            fe[j].held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
+            fe[j].held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
+            fe[j].held.deck_load = fe[k].held.deck_load;
+            fe[j].held.nodes_in_contact = fe[k].held.nodes_in_contact;
+            break;
+        }
+    }
     return fe;
 }
 
 double feEnergy(const std::vector<FeWheel>& fe) {
     double e = 0;
     for (const FeWheel& w : fe) {
-        const fe::FeTyreEnergies t = w.tyre.energies();
+        const fe::FeTyreEnergies t = (w.image_of >= 0 ? fe[w.image_of] : w).tyre.energies();
         e += t.total() + t.dissipated;
     }
     return e;
@@ -463,7 +501,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     std::vector<FeWheel> fe;
     double recalibration_wall = 0;
     if (full) {
-        fe = placeFeTyres(spec_in, *hook.model, hook.state);
+        fe = placeFeTyres(spec_in, *hook.model, hook.state, options.mirror_tyres);
         hook.model->system.realize(hook.state, Stage::Dynamics);
         const Snapshot at_rest = snapshot(*hook.model, hook.state);
         std::vector<std::size_t> stale;
@@ -484,10 +522,15 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             const auto r0 = std::chrono::steady_clock::now();
             for (std::size_t g : stale) calibrate(g);
             hook = solveHookup(spec);
-            fe = placeFeTyres(spec_in, *hook.model, hook.state);
+            fe = placeFeTyres(spec_in, *hook.model, hook.state, options.mirror_tyres);
             recalibration_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - r0).count();
         }
     }
+    for (const FeWheel& w : fe)
+        if (w.image_of >= 0)
+            setup_notes.push_back(fmt::format("{} is the mirror image of {} while their wheels' motions are images "
+                                              "(integrated once)",
+                                              wheelName(spec, w), wheelName(spec, fe[w.image_of])));
     EventLog log;
     log.gear_liftoff.resize(spec.gears.size());
     for (const std::string& n : setup_notes) log.note(0.0, n);
@@ -635,6 +678,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
         if (!vtk || t + 1e-12 < next_vtk) return;
         std::vector<fe::VtkPart> parts;
         for (std::size_t k = 0; k < fe.size(); ++k) {
+            if (fe[k].image_of >= 0) fe[k].tyre.mirrorFrom(fe[fe[k].image_of].tyre);
             grids[k].points = fe[k].tyre.positions();
             grids[k].point_vectors[0].values = fe[k].tyre.velocities();
             parts.push_back({fmt::format("{}_{}", spec.gears[fe[k].gear].name, fe[k].wheel + 1), &grids[k]});
@@ -655,6 +699,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     }
     std::vector<int> gear_contact(spec.gears.size(), 1), contact(spec.gears.size(), 0);
     std::vector<fe::RigidMotion> m1;  // the exchange's work arrays
+    std::vector<std::size_t> active;  // the tyres integrated (not mirror images)
     std::vector<fe::Wrench> W;
     if (full) {
         hooks.macro_step = spec.simulation.coupling_step;
@@ -677,8 +722,24 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             // iteration, about 2 % of the work).
             const bool restep = adv.getTime() >= next_restep;
             if (restep) next_restep = adv.getTime() + 5e-3;
+            // A mirror pair whose wheels no longer move as images: the image
+            // becomes its own tyre, from its partner's state now.
+            for (FeWheel& w : fe) {
+                if (w.image_of < 0) continue;
+                const std::size_t k = &w - fe.data();
+                if (mirrorImages(m1[w.image_of], m1[k])) continue;
+                w.tyre.mirrorFrom(fe[w.image_of].tyre);
+                log.note(adv.getTime(), fmt::format("{} integrated on its own: its wheel no longer moves as the mirror "
+                                                    "image of {}'s",
+                                                    wheelName(spec, w), wheelName(spec, fe[w.image_of])));
+                w.image_of = -1;
+            }
+            active.clear();
+            for (std::size_t k = 0; k < fe.size(); ++k)
+                if (fe[k].image_of < 0) active.push_back(k);
             auto work = [&](std::size_t from, std::size_t step) {
-                for (std::size_t k = from; k < fe.size(); k += step) {
+                for (std::size_t a = from; a < active.size(); a += step) {
+                    const std::size_t k = active[a];
                     fe::FeTyre& tyre = fe[k].tyre;
                     if (tyre.carried()) {
                         W[k] = tyre.carry(H, m1[k]);
@@ -699,11 +760,14 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             }
             std::fill(contact.begin(), contact.end(), 0);
             for (std::size_t k = 0; k < fe.size(); ++k) {
+                const int image_of = fe[k].image_of;
+                if (image_of >= 0) W[k] = fe::FeTyre::mirrored(W[image_of]);
+                const fe::FeTyre& source = (image_of >= 0 ? fe[image_of] : fe[k]).tyre;
                 HeldTyreLoad held;
                 held.force = Vec3(W[k].force.x(), W[k].force.y(), W[k].force.z());
                 held.moment = Vec3(W[k].moment.x(), W[k].moment.y(), W[k].moment.z());
-                held.deck_load = fe[k].tyre.status().deck_load;
-                held.nodes_in_contact = fe[k].tyre.status().nodes_in_contact;
+                held.deck_load = source.status().deck_load;
+                held.nodes_in_contact = source.status().nodes_in_contact;
                 contact[fe[k].gear] += held.nodes_in_contact;
                 m.gears[fe[k].gear]->setHeldLoad(adv, fe[k].wheel, held);
                 fe[k].m0 = m1[k];
@@ -711,13 +775,20 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             // Tyres in the air are carried rigidly; near the deck integrated again.
             const double t_end_step = adv.getTime() + H;
             for (FeWheel& w : fe) {
-                const std::string name = fmt::format("{} tyre {}", spec.gears[w.gear].name, w.wheel + 1);
+                if (w.image_of >= 0) continue;  // its partner's state is its own
+                const std::string name = wheelName(spec, w);
+                auto noteImages = [&](const std::string& what) {
+                    for (const FeWheel& o : fe)
+                        if (o.image_of == &w - fe.data())
+                            log.note(t_end_step, fmt::format("{} {} (the mirror image of {})", wheelName(spec, o), what, name));
+                };
                 if (w.tyre.carried()) {
                     if (w.tyre.deckClearance() < kThawClearance) {
                         w.tyre.thaw();
                         w.off_deck_since = t_end_step;
                         log.note(t_end_step, fmt::format("{} integrated again ({:.1f} mm above the deck)", name,
                                                          1e3 * w.tyre.deckClearance()));
+                        noteImages("integrated again");
                     }
                     continue;
                 }
@@ -737,6 +808,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                     log.note(t_end_step, fmt::format("{} carried rigidly ({:.0f} mm above the deck; its vibration, "
                                                      "{:.2f} J, counted as dissipated)",
                                                      name, 1e3 * clearance, vibration));
+                    noteImages("carried rigidly");
                 }
             }
             // Lift-off: a gear whose tyres have left the deck, at the coupling

@@ -39,6 +39,14 @@ struct LaunchOptions {
     /// .vtu) into this folder every vtk_interval (empty: none).
     std::string vtk_dir;
     double vtk_interval = 0.01;                 ///< s
+    /// Full fidelity: a pair of like FE tyres whose wheels move as mirror
+    /// images through the deck's plane y = 0 (a symmetric aircraft launched
+    /// on the centreline) is integrated once, the second tyre the image of
+    /// the first, for as long as their wheels' motions stay images (checked at
+    /// every coupling step); from the first step they do not, both are
+    /// integrated. The same result to round-off at half the FE work; false
+    /// integrates every tyre (for tests).
+    bool mirror_tyres = true;
 };
 
 /// Simulate the launch; throws RunError when the run fails and InputError

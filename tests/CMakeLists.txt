@@ -39,6 +39,7 @@ catapult_test_suite(fe_unit_tests unit
 )
 catapult_test_suite(fe_verification_tests verification
   fe/test_fe_tyre.cpp
+  fe/test_tyre_relation.cpp
 )
 catapult_test_suite(verification_tests verification
   test_convergence.cpp

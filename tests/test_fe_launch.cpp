@@ -65,13 +65,62 @@ TEST(FeHookup, RowsThatDoNotDescribeTheFeTyreAreReplacedByACalibrationAndTheRunS
     // At rest on its FE tyres, by the bound of a hook-up calibrated from
     // them (the CLI's full-fidelity test): the CG's vertical acceleration
     // below 1 % of g. Left on the stale rows the nose tyres would carry
-    // 28 kN less than the hook-up assumed (94.6 against 122.6 kN, as the run's
-    // note reports): 1.4 m/s² on the 20 t aircraft, 2.8 mm/s of climb speed
+    // 29 kN less than the hook-up assumed (93.2 against 122.4 kN, as the run's
+    // note reports): 1.5 m/s² on the 20 t aircraft, 2.9 mm/s of climb speed
     // after 2 ms, which the 2 mm/s bound rejects.
     for (double a : r.series.column("az_mps2")) EXPECT_LT(std::abs(a), 0.098);
     const auto vz = r.series.column("vz_mps");
     for (double v : vz) EXPECT_LT(std::abs(v), 2e-3);
     for (const std::string& e : r.events) std::printf("[ figures  ] %s\n", e.c_str());
+}
+
+// Like FE tyres on wheels that move as mirror images (the twin nose wheels,
+// the left and right mains of the symmetric aircraft on the centreline) are
+// integrated once; the launch is the one of integrating every tyre. When the
+// wheels stop moving as images (here a right main strut with a smaller
+// orifice: the same hook-up, a different stroke once the catapult pulls),
+// the image tyre is integrated on its own from then on, and the run says so.
+TEST(FeLaunch, MirrorImageTyresGiveTheLaunchOfIntegratingEveryTyre) {
+    auto compare = [](const std::vector<std::string>& overrides, double tolerance) {
+        std::vector<std::string> o = {"simulation@fidelity=full", "simulation@t_end=0.1 s"};
+        o.insert(o.end(), overrides.begin(), overrides.end());
+        const ModelSpec spec = loadModel(kModel, o);
+        LaunchOptions every;
+        every.mirror_tyres = false;
+        const LaunchResult mirrored = runLaunch(spec), all = runLaunch(spec, every);
+        for (const char* c : {"nlg_force_N", "mlg_left_force_N", "mlg_right_force_N", "nlg_stroke_m",
+                              "mlg_right_stroke_m", "pitch_deg", "vx_mps"}) {
+            const auto a = mirrored.series.column(c), b = all.series.column(c);
+            EXPECT_EQ(a.size(), b.size()) << c;
+            double scale = 0, diff = 0;
+            for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+                scale = std::max(scale, std::abs(b[i]));
+                diff = std::max(diff, std::abs(a[i] - b[i]));
+            }
+            std::printf("[ figures  ] %-18s largest difference %.3g of its largest value\n", c, diff / scale);
+            EXPECT_LE(diff, tolerance * scale) << c;
+        }
+        for (const std::string& e : all.events) EXPECT_EQ(e.find("mirror"), std::string::npos) << e;
+        return mirrored.events;
+    };
+    auto has = [](const std::vector<std::string>& events, const std::string& what) {
+        for (const std::string& e : events)
+            if (e.find(what) != std::string::npos) return true;
+        return false;
+    };
+    // Symmetric: both pairs stay images to the end. The runs differ by
+    // round-off, which the adaptive Simbody step (its step sizes follow the
+    // error estimate) spreads to about 3e-8 of each quantity: the bound,
+    // 1e-6, is far below anything physical.
+    const std::vector<std::string> e = compare({}, 1e-6);
+    EXPECT_TRUE(has(e, "nose tyre 2 is the mirror image of nose tyre 1"));
+    EXPECT_TRUE(has(e, "main_right tyre 1 is the mirror image of main_left tyre 1"));
+    EXPECT_FALSE(has(e, "integrated on its own"));
+    // Asymmetric: the mains part (and the nose pair once the aircraft rolls).
+    const std::vector<std::string> a = compare({"gear[main_right]/oleo@orifice_area=3.0e-4 m^2"}, 1e-6);
+    EXPECT_TRUE(has(a, "main_right tyre 1 integrated on its own"));
+    for (const std::string& x : a)
+        if (x.find("mirror") != std::string::npos) std::printf("[ figures  ] %s\n", x.c_str());
 }
 
 // The full launch (FE tyres) against the reduced one whose analytic tyres

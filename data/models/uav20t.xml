@@ -62,7 +62,13 @@
            resolved mode, under 0.1 % in the tyre's first modes (rubber's own loss, tan delta 0.1-0.2, is
            more): without it, bead elements rolling at 30-50 m/s were crushed. -->
       <fe tread_thickness="15 mm" carcass_thickness="8 mm" bead_thickness="16 mm" rubber_damping="2e-6 s"
-          elements_around="72" elements_across="16" elements_through="1"/>
+          elements_around="72" elements_across="16" elements_through="1">
+        <!-- The cord plies as one isotropic membrane (A): E chosen so that the load at rated deflection (32 % of
+             the section height) is within 15 % of Raymer's W = 2.3*P*sqrt(w*d)*delta (tests/fe/test_tyre_relation):
+             0.88 of it at 1.5 GPa (0.79 at 1 GPa), 2.3 % growth on inflation. At E*t = 3.75 MN/m (1.00 of it)
+             the shoulder elements of a nose tyre rolling under 150 kN were crushed near 55 m/s. -->
+        <fabric E="1.5 GPa" nu="0.3" thickness="1.5 mm" density="1200 kg/m^3"/>
+      </fe>
     </tyre>
   </gear>
 
@@ -84,7 +90,11 @@
            tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
            the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
       <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="2e-6 s"
-          elements_around="72" elements_across="24" elements_through="1"/>
+          elements_around="72" elements_across="24" elements_through="1">
+        <!-- The cord plies (A), chosen as the nose tyre's: 0.90 of Raymer's load at rated deflection at 2.5 GPa
+             (0.68 at 1 GPa, where the tyre grew 9 % on inflation; 4.9 % now). -->
+        <fabric E="2.5 GPa" nu="0.3" thickness="1.5 mm" density="1200 kg/m^3"/>
+      </fe>
     </tyre>
   </gear>
   <gear name="main_right" x="-0.825 m" y="-1.60 m" z="-0.30 m" length="1.272 m" rake="0 deg"
@@ -102,7 +112,11 @@
            tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
            the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
       <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="2e-6 s"
-          elements_around="72" elements_across="24" elements_through="1"/>
+          elements_around="72" elements_across="24" elements_through="1">
+        <!-- The cord plies (A), chosen as the nose tyre's: 0.90 of Raymer's load at rated deflection at 2.5 GPa
+             (0.68 at 1 GPa, where the tyre grew 9 % on inflation; 4.9 % now). -->
+        <fabric E="2.5 GPa" nu="0.3" thickness="1.5 mm" density="1200 kg/m^3"/>
+      </fe>
     </tyre>
   </gear>
 

@@ -176,4 +176,28 @@ void DeckContact::moveRigidly(const Eigen::Matrix3d& dR, const Eigen::Vector3d& 
     }
 }
 
+void DeckContact::mirrorFrom(const DeckContact& other, const std::vector<int>& node_map, const Eigen::Matrix3d& M) {
+    if (other.slaves_.size() != slaves_.size() || other.num_nodes_ != num_nodes_ || node_map.size() != num_nodes_)
+        throw std::invalid_argument("DeckContact::mirrorFrom: not the same contact");
+    std::vector<int> slot(num_nodes_, -1);  // node -> its slave index in `other`
+    for (std::size_t s = 0; s < other.slaves_.size(); ++s) slot[other.slaves_[s]] = static_cast<int>(s);
+    for (std::size_t s = 0; s < slaves_.size(); ++s) {
+        const int o = slot[node_map[slaves_[s]]];
+        if (o < 0)
+            throw std::invalid_argument("DeckContact::mirrorFrom: the image of slave node " +
+                                        std::to_string(slaves_[s]) + " is not a slave node");
+        in_contact_[s] = other.in_contact_[o];
+        x_prev_[s] = M * other.x_prev_[o];
+        u_elastic_[s] = M * other.u_elastic_[o];
+        normal_force_[s] = other.normal_force_[o];
+        damping_force_[s] = other.damping_force_[o];
+        normal_energy_[s] = other.normal_energy_[o];
+        tangential_stiffness_[s] = other.tangential_stiffness_[o];
+    }
+    p_ = other.p_;
+    tangential_ratio_ = other.tangential_ratio_;
+    damping_dissipation_ = other.damping_dissipation_;
+    friction_dissipation_ = other.friction_dissipation_;
+}
+
 }  // namespace catapult::fe

@@ -116,6 +116,11 @@ public:
     /// with its footprint): the contact history moves with them, so the stick
     /// springs keep their loads instead of seeing the move as slip.
     void moveRigidly(const Eigen::Matrix3d& dR, const Eigen::Vector3d& from, const Eigen::Vector3d& to);
+    /// Takes the state of `other` (the same contact: the same slave nodes)
+    /// reflected by the linear map M: node node_map[i] of `other` is node i
+    /// here; positions and stick displacements are mapped by M, the rest
+    /// copied. Throws std::invalid_argument if a slave's image is not a slave.
+    void mirrorFrom(const DeckContact& other, const std::vector<int>& node_map, const Eigen::Matrix3d& M);
 
 private:
     std::vector<int> slaves_;

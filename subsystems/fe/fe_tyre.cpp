@@ -1,8 +1,10 @@
 #include "subsystems/fe/fe_tyre.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -104,6 +106,78 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     c.poisson_ratio = p.rubber.nu;
     contact_.emplace(mesh_.tread_nodes, x_, c);
     evaluateForces(dt_);
+
+    // The node at each node's mirror position about the mid-plane z = 0 of
+    // the wheel frame, matched on a 1e-9 m grid (the generated mesh is
+    // symmetric to round-off, far below it).
+    std::map<std::array<long long, 3>, int> by_cell;
+    auto cell = [](const Vector3d& y) {
+        return std::array<long long, 3>{std::llround(y.x() * 1e9), std::llround(y.y() * 1e9),
+                                        std::llround(y.z() * 1e9)};
+    };
+    for (std::size_t i = 0; i < n; ++i) by_cell[cell(X_W_[i])] = static_cast<int>(i);
+    mirror_node_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto it = by_cell.find(cell(Vector3d(X_W_[i].x(), X_W_[i].y(), -X_W_[i].z())));
+        if (it == by_cell.end() || is_rim_[it->second] != is_rim_[i]) {
+            mirror_node_.clear();
+            break;
+        }
+        mirror_node_[i] = it->second;
+    }
+}
+
+RigidMotion FeTyre::mirrored(const RigidMotion& m) {
+    const Matrix3d M = Eigen::Vector3d(1, -1, 1).asDiagonal();
+    const Matrix3d S = Eigen::Vector3d(1, 1, -1).asDiagonal();
+    RigidMotion r;
+    r.R = M * m.R * S;
+    r.p = M * m.p;
+    r.v = M * m.v;
+    r.w = -(M * m.w);
+    return r;
+}
+
+Wrench FeTyre::mirrored(const Wrench& w) {
+    const Matrix3d M = Eigen::Vector3d(1, -1, 1).asDiagonal();
+    Wrench r;
+    r.force = M * w.force;
+    r.moment = -(M * w.moment);
+    return r;
+}
+
+void FeTyre::mirrorFrom(const FeTyre& other) {
+    if (!mirrorSymmetric())
+        throw std::invalid_argument(p_.name + ": the mesh is not mirror-symmetric about the wheel's mid-plane");
+    if (other.x_.size() != x_.size() || other.mirror_node_ != mirror_node_ || other.m_ != m_)
+        throw std::invalid_argument(p_.name + ": mirrorFrom() needs the same tyre");
+    const Matrix3d M = Eigen::Vector3d(1, -1, 1).asDiagonal();
+    for (std::size_t i = 0; i < x_.size(); ++i) {
+        const int j = mirror_node_[i];
+        x_[i] = M * other.x_[j];
+        v_[i] = M * other.v_[j];
+        v_half_[i] = M * other.v_half_[j];
+        a_[i] = M * other.a_[j];
+        f_int_[i] = M * other.f_int_[j];
+        f_ext_[i] = M * other.f_ext_[j];
+        f_damp_[i] = M * other.f_damp_[j];
+    }
+    if (other.mode_.size() == x_.size()) {
+        mode_.resize(x_.size());
+        for (std::size_t i = 0; i < x_.size(); ++i) mode_[i] = M * other.mode_[mirror_node_[i]];
+    }
+    contact_->mirrorFrom(*other.contact_, mirror_node_, M);
+    gas_ = other.gas_;  // a function of the (reflected) inner surface's volume
+    rim_ = mirrored(other.rim_);
+    dt_ = other.dt_;
+    dt_crit_ = other.dt_crit_;
+    strain_energy_ = other.strain_energy_;
+    damping_dissipation_ = other.damping_dissipation_;
+    rim_work_ = other.rim_work_;
+    relax_damping_ = other.relax_damping_;
+    carried_ = other.carried_;
+    power_estimates_ = other.power_estimates_;
+    status_ = other.status_;
 }
 
 // Power iteration on M⁻¹K of the free nodes: K·q by central differences of

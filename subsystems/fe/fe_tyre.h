@@ -146,6 +146,26 @@ public:
     /// and that part of the inertia held one step late would make the
     /// wheel's spin unstable (the tyre has several times the rim's inertia).
     Wrench carry(double H, const RigidMotion& m1);
+    /// Mirror images through the plane y = 0 of G (the aircraft's plane of
+    /// symmetry on the deck's centreline): a wheel's motion (M·p, M·v,
+    /// −M·ω for the axial vector ω, M·R·S with S the wheel frame's reflection
+    /// z → −z, which keeps R a rotation) and a wrench (M·F, −M·moment).
+    static RigidMotion mirrored(const RigidMotion& m);
+    static Wrench mirrored(const Wrench& w);
+    /// Whether the mesh is its own mirror image about the wheel's mid-plane
+    /// (every node has a node at its position reflected z → −z, within
+    /// 1e-9 m): then mirrorFrom() can make this tyre another one's image.
+    bool mirrorSymmetric() const { return !mirror_node_.empty(); }
+    /// Becomes the mirror image of `other` (the same tyre: the same mesh and
+    /// parameters) through the plane y = 0 of G: node i takes the state of
+    /// the node at its mirror position, positions and vectors reflected, the
+    /// gas, the energies, the step and the contact's state taken over. An
+    /// image is a valid state of this tyre (the reflection of the deck frame
+    /// and of the wheel frame together keep every element's orientation), and
+    /// integrated on, it stays the image of `other` integrated under the
+    /// mirrored rim motion (to round-off). Throws std::invalid_argument if
+    /// the tyres differ or the mesh is not mirror-symmetric.
+    void mirrorFrom(const FeTyre& other);
     /// Height of the lowest tread node above the deck, m.
     double deckClearance() const;
     /// The rim's spin about the axle less the tyre's mean spin (its angular
@@ -215,6 +235,7 @@ private:
     double strain_energy_ = 0, damping_dissipation_ = 0, rim_work_ = 0;
     double relax_damping_ = 0;                 // mass-proportional, 1/s (pre-launch only)
     bool carried_ = false;                     // frozen, moved rigidly with the rim
+    std::vector<int> mirror_node_;             // node at each node's mirror position (empty: none)
     FeTyreStatus status_;
     RigidMotion rim_;                          // the rim's current motion
 };

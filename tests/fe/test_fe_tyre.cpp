@@ -2,6 +2,7 @@
 // inflation, the stable step, and the static load-deflection curve with its
 // mesh convergence.
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include <gtest/gtest.h>
@@ -16,6 +17,7 @@ namespace {
 FeTyreParams noseTyre(int around = 48, int across = 16) {
     FeTyreParams p;
     p.name = "nose tyre";
+    p.fabric.youngs_modulus = 1.5e9;  // the default model's cord layer
     p.geometry.elements_around = around;
     p.geometry.elements_across = across;
     return p;
@@ -235,6 +237,44 @@ TEST_F(CarriedTyre, AVibratingTyreFrozenLosesItsVibrationToDissipationAndThawedI
     EXPECT_GT(t.deckClearance(), 0.1) << "0.4 m up, the tyre's 0.28 m radius";
 }
 
+// A tyre made the mirror image of another (FeTyre::mirrorFrom) and driven
+// by the mirrored rim motion stays its image: rolling, sliding sideways and
+// pressed onto the deck, its wrench is the mirrored wrench to round-off.
+TEST_F(InflatedTyre, MirroredAndDrivenByTheMirroredMotionItLoadsItsWheelWithTheMirroredWrench) {
+    FeTyre a = *tyre_;
+    ASSERT_TRUE(a.mirrorSymmetric());
+    a.pressTo(0.26);
+    RigidMotion m = above(0.26);
+    m.p.y() = 0.3;
+    a.moveRigidly(m);
+    FeTyre b = a;
+    b.mirrorFrom(a);
+    EXPECT_EQ(b.status().nodes_in_contact, a.status().nodes_in_contact);
+    EXPECT_GT(a.status().nodes_in_contact, 0);
+    // Rolling forward at 5 m/s, sliding to port at 1 m/s, pressed down at
+    // 0.5 m/s, with an axle yawing at 2 rad/s: nothing symmetric about it.
+    m.v = Eigen::Vector3d(5.0, 1.0, -0.5);
+    m.w = (5.0 / 0.26) * m.R.col(2) + Eigen::Vector3d(0, 0, 2.0);
+    const double H = 1e-4;
+    Wrench wa, wb;
+    for (int k = 0; k < 30; ++k) {
+        RigidMotion m1 = m;
+        m1.p += H * m.v;
+        m1.R = Eigen::AngleAxisd(m.w.norm() * H, m.w.normalized()).toRotationMatrix() * m.R;
+        wa = a.advance(H, m, m1);
+        wb = b.advance(H, FeTyre::mirrored(m), FeTyre::mirrored(m1));
+        m = m1;
+    }
+    const Wrench image = FeTyre::mirrored(wa);
+    EXPECT_GT(std::abs(wa.force.y()), 100.0) << "the side slip loads the tyre sideways";
+    EXPECT_LT((wb.force - image.force).norm(), 1e-8 * wa.force.norm()) << wb.force.transpose() << " vs "
+                                                                        << image.force.transpose();
+    EXPECT_LT((wb.moment - image.moment).norm(), 1e-8 * wa.force.norm() * 0.3);
+    EXPECT_NEAR(b.status().deck_load, a.status().deck_load, 1e-8 * a.status().deck_load);
+    const FeTyreEnergies ea = a.energies(), eb = b.energies();
+    EXPECT_NEAR(eb.total() + eb.dissipated, ea.total() + ea.dissipated, 1e-9 * (ea.total() + ea.dissipated));
+}
+
 // Load at a deflection of `fraction` of the section height (R − r_rim), on a
 // copy of an inflated tyre, pressed from above.
 double loadAt(const FeTyre& inflated, double fraction) {
@@ -256,14 +296,18 @@ TEST_F(InflatedTyre, LoadGrowsWithDeflectionAndStiffens) {
 TEST(FeTyreMesh, TheTwoFinestMeshesAgreeAtRatedDeflection) {
     // Rated deflection of an aircraft tyre: about a third of its section
     // height (32 % here). The load converges mostly with the elements around
-    // (48 x 16: 66.8 kN, 72 x 16: 68.9 kN, 96 x 24: 69.9 kN; across matters
-    // less than 1 %): the model's mesh is 72 x 16, checked against 96 x 24.
+    // (with the model's 1.5 GPa cord layer 72 x 16: 76.6 kN, 96 x 24: 77.6 kN,
+    // −1.2 %; at 1 GPa 48 x 16 carried 66.8 kN, 72 x 16 68.9 kN, 96 x 24
+    // 69.9 kN; across matters less than 1 %): the model's mesh is 72 x 16,
+    // checked against 96 x 24.
     auto load = [](int around, int across) {
         FeTyre t(noseTyre(around, across), above(0.4));
         t.inflate();
         return loadAt(t, 0.32);
     };
     const double coarse = load(72, 16), fine = load(96, 24);
+    std::printf("[ figures  ] load at 32 %% deflection: 72 x 16 %.2f kN, 96 x 24 %.2f kN (%+.2f %%)\n", coarse / 1e3,
+                fine / 1e3, 100.0 * (coarse / fine - 1.0));
     EXPECT_NEAR(coarse, fine, 0.03 * fine) << "3 %: the issue's bound";
 }
 
