@@ -9,7 +9,12 @@ endif()
 # No -DNDEBUG: Debian's Simbody headers change class layouts with NDEBUG
 # (their debug members), and a mismatch with the library crashes in
 # realizeTopology().
-set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags" FORCE)
+# -march=native: the hex8 one-point kernels run 8 elements per AVX-512
+# vector (subsystems/fe/hex8.cpp, 4–5× the scalar speed); the project is built
+# on the machine that runs it. GCC 12.0–12.2 then warns "'__Y' may be used
+# uninitialized" inside its own avx512fintrin.h where Eigen's AVX-512 code
+# (dense solvers in some tests) is inlined: a false positive, GCC bug 105593.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=native" CACHE STRING "Release flags" FORCE)
 
 option(CATAPULT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CATAPULT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -23,6 +28,11 @@ find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# GCC bug 105593 (the false "may be used uninitialized" in avx512fintrin.h
+# above), fixed in 12.3.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
 
 add_subdirectory(subsystems)
 add_subdirectory(model)

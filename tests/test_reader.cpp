@@ -513,16 +513,18 @@ TEST(ReadModel, FiniteElementTyresReadTheirMeshAndMaterials) {
     EXPECT_DOUBLE_EQ(n.carcass_thickness, 0.008);
     EXPECT_EQ(n.elements_around, 72);
     EXPECT_DOUBLE_EQ(m.gear("main_right").fe_tyre.tread_thickness, 0.020);
-    // Absent <rubber> and <fabric>: the reference sheet's tread rubber (shear
-    // modulus 2 MPa) and the engine's default cord layer.
+    // Absent <rubber>: the reference sheet's tread rubber (shear modulus
+    // 2 MPa); the cord layers the model's own.
     EXPECT_DOUBLE_EQ(2 * (n.rubber.A + n.rubber.B), 2e6);
-    EXPECT_DOUBLE_EQ(n.fabric.youngs_modulus, 1e9);
+    EXPECT_DOUBLE_EQ(n.fabric.youngs_modulus, 1.5e9);
+    EXPECT_DOUBLE_EQ(n.fabric.thickness, 1.5e-3);
+    EXPECT_DOUBLE_EQ(m.gear("main_left").fe_tyre.fabric.youngs_modulus, 2.5e9);
     EXPECT_DOUBLE_EQ(m.simulation.coupling_step, 1e-4);
 }
 
 TEST(ReadModelErrors, RubberShearModulusMustBePositive) {
-    const std::string t = replaced(defaultText(), "elements_through=\"1\"/>",
-                                   "elements_through=\"1\">\n        <rubber A=\"0.2 MPa\" B=\"-0.3 MPa\"/>\n      </fe>");
+    const std::string t = replaced(defaultText(), "elements_through=\"1\">",
+                                   "elements_through=\"1\">\n        <rubber A=\"0.2 MPa\" B=\"-0.3 MPa\"/>");
     expectInputError(t, lineOf(t, "<gear name=\"nose\""), {"<tyre><fe><rubber> A + B = -0.1 MPa is not > 0"});
 }
 

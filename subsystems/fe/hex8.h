@@ -83,13 +83,15 @@
 ///   Speed. Force evaluation of 4000 distorted, deformed elements, CPU time
 ///   per element per evaluation over several runs: one-point 175–245 ns,
 ///   F-bar 860–1210 ns (4–5×); damping evaluation 235–265 ns and 1.4–1.5 µs.
-///   The one-point kernels rewritten on plain per-element arrays (same
-///   results to round-off, ~1e-14; runs alternating with the former code,
-///   which gave 205–215 ns and 260–330 ns): forces 145–155 ns, damping
-///   140–150 ns.
-///   Default: OnePointHourglass, more accurate and 4–5× faster. F-bar is kept
-///   as a check on the hourglass treatment (e.g. for badly distorted elements,
-///   where the brick-derived hourglass energy is only an approximation).
+///   The one-point kernels run 8 elements at once in AVX-512 vectors
+///   (hex8.cpp; -O2 -march=native, medians of 5 repetitions alternating with
+///   the scalar kernels on per-element arrays, -O2): forces 28.5 ns (scalar
+///   114 ns), damping 30 ns (136 ns), both in one pass 50 ns (226 ns); F-bar
+///   forces 825 ns, damping 1.02 µs.
+///   Default: OnePointHourglass, more accurate and 4–5× faster as scalar code
+///   (about 30× vectorised). F-bar is kept as a check on the hourglass
+///   treatment (e.g. for badly distorted elements, where the brick-derived
+///   hourglass energy is only an approximation).
 ///
 /// Smallest det F: each force evaluation reports the smallest det F over the
 /// element's eight corners and its integration points, and the element where it
@@ -125,6 +127,44 @@ struct Hex8Length {
     double length = std::numeric_limits<double>::infinity();  ///< m
     int element = -1;                                         ///< element index; −1 for an empty block
 };
+
+class Hex8Block;
+
+namespace detail {
+
+// The one-point kernels process kHex8Lanes consecutive elements at once, one
+// element per lane of a GCC/Clang vector of doubles. 8 lanes (one AVX-512
+// register), measured faster than 4 (see hex8.cpp).
+constexpr int kHex8Lanes = 8;
+typedef double Hex8Pack __attribute__((vector_size(sizeof(double) * kHex8Lanes)));
+
+// Everything the one-point kernels need that depends on the reference
+// configuration alone. T is double for one element, or Hex8Pack for a group
+// of kHex8Lanes consecutive elements (structure of arrays: each member holds
+// that quantity of the group's element l in lane l).
+template <class T>
+struct Hex8OnePointData {
+    T grad[3][8];   // Bₐ by component: grad[i][a] = Bₐᵢ
+    T h_ref[3][4];  // [i][α]: Rᵀ·h_α, h_α = ⅛Σ_b h_αb·X_b (γ_αa = ⅛h_αa − h_α·Bₐ)
+    T inv_det0[8];  // −s₀s₁s₂/det[edges at corner] in the reference (sᵢ the corner's signs)
+    T frame[3][3];  // element axes R (columns), R(i, j) = frame[i][j]
+    T inv_half[3];  // 1/aᵢ
+    T vol;          // V₀
+    T c_normal;     // (V₀/6)·E/(1 − ν²)
+    T c_shear;      // (V₀/6)·G
+    T c_twist;      // (V₀/18)·E
+};
+
+/// For tests: accumulateForces of a OnePointHourglass block evaluated element
+/// by element through the scalar instantiation of the kernels (the reference
+/// of the vectorised batches; same arithmetic, one lane). Throws
+/// std::invalid_argument as accumulateForces does, and also for an F-bar block.
+Hex8ForceResult hex8OnePointScalarForces(const Hex8Block& block, const std::vector<Eigen::Vector3d>& x,
+                                         const std::vector<Eigen::Vector3d>& v, double beta,
+                                         std::vector<Eigen::Vector3d>& f_int,
+                                         std::vector<Eigen::Vector3d>& f_damp);
+
+}  // namespace detail
 
 /// A block of hexahedra of one Mooney–Rivlin material.
 class Hex8Block final {
@@ -214,6 +254,10 @@ public:
     Eigen::Matrix3d meanCauchyStress(int e, const std::vector<Eigen::Vector3d>& x) const;
 
 private:
+    friend Hex8ForceResult detail::hex8OnePointScalarForces(const Hex8Block&, const std::vector<Eigen::Vector3d>&,
+                                                            const std::vector<Eigen::Vector3d>&, double,
+                                                            std::vector<Eigen::Vector3d>&,
+                                                            std::vector<Eigen::Vector3d>&);
     void checkSize(std::size_t size, const char* what) const;
 
     std::vector<std::array<int, 8>> conn_;
@@ -224,21 +268,10 @@ private:
     std::vector<std::array<double, 8>> node_volume_;     // ∫Nₐ dV₀ per element node
     std::vector<std::array<double, 8>> inv_corner_det0_; // 1/det[edges at corner] in the reference
     std::vector<std::array<Eigen::Vector3d, 8>> grad_mean_;           // Bₐ = (1/V₀)∫∇₀Nₐ dV₀
-    // One-point scheme only: everything the kernels need that depends on the
-    // reference configuration alone, packed per element in plain arrays so that
-    // one element's data is contiguous and the loops over the 8 nodes vectorise.
-    struct OnePointElement {
-        double grad[3][8];       // Bₐ by component: grad[i][a] = Bₐᵢ
-        double h_ref[3][4];      // [i][α]: Rᵀ·h_α, h_α = ⅛Σ_b h_αb·X_b (γ_αa = ⅛h_αa − h_α·Bₐ)
-        double inv_det0[8];      // −s₀s₁s₂/det[edges at corner] in the reference (sᵢ the corner's signs)
-        double frame[3][3];      // element axes R (columns), R(i, j) = frame[i][j]
-        double inv_half[3];      // 1/aᵢ
-        double vol;              // V₀
-        double c_normal;         // (V₀/6)·E/(1 − ν²)
-        double c_shear;          // (V₀/6)·G
-        double c_twist;          // (V₀/18)·E
-    };
-    std::vector<OnePointElement> one_point_;
+    // One-point scheme only: entry b holds elements kHex8Lanes·b + l in lane l;
+    // the last entry's lanes past the end of the block repeat the last element
+    // (computed, then left out of every result).
+    std::vector<detail::Hex8OnePointData<detail::Hex8Pack>> one_point_;
     // F-bar scheme only.
     std::vector<std::array<std::array<Eigen::Vector3d, 8>, 8>> grad_gp_;  // ∇₀Nₐ at Gauss point g: [g][a]
     std::vector<std::array<double, 8>> weight_gp_;                        // w_g·det(∂X/∂ξ)

@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -289,7 +290,9 @@ TEST_P(Hex8Scheme, OnePassForcesEqualTheElasticAndDampingPassesApart) {
     const Hex8ForceResult a = block.accumulateInternalForces(d.x, fi);
     block.accumulateDampingForces(d.x, v, beta, fd);
     const Hex8ForceResult b = block.accumulateForces(d.x, v, beta, gi, gd);
-    // The same operations on the same numbers: equal to the last bit.
+    // The same operations on the same numbers (both go through the same
+    // vectorised kernels, groups of detail::kHex8Lanes elements): equal to the
+    // last bit.
     for (std::size_t i = 0; i < v.size(); ++i) {
         EXPECT_EQ(fi[i], gi[i]) << "node " << i;
         EXPECT_EQ(fd[i], gd[i]) << "node " << i;
@@ -383,6 +386,111 @@ TEST(Hex8Block, OnePointKernelReproducesSavedForcesOfReferenceImplementation) {
             << "node " << i;
         EXPECT_NEAR((fd[i] - Vector3d(s.f_damp[0], s.f_damp[1], s.f_damp[2])).norm(), 0.0, 1e-12 * scale_damp)
             << "node " << i;
+    }
+}
+
+// --- Vectorised one-point kernel against its scalar path ---------------------
+
+// A 5×3×2 block (30 elements: not a multiple of the lane width, so the last
+// group is padded), nodes moved randomly by up to 20 % of an element, under a
+// finite non-homogeneous deformation with random node motion, and random
+// node velocities.
+struct RandomBlock {
+    Mesh mesh;
+    Nodes x;
+    Nodes v;
+};
+
+RandomBlock randomBlock() {
+    RandomBlock d;
+    d.mesh = boxMesh(5, 3, 2, Vector3d(0.5, 0.3, 0.2));
+    std::mt19937 rng(20240611);
+    std::uniform_real_distribution<double> unit(-1.0, 1.0);
+    auto random = [&] { return Vector3d(unit(rng), unit(rng), unit(rng)); };
+    for (Vector3d& X : d.mesh.X) X += 0.02 * random();
+    for (const Vector3d& X : d.mesh.X) {
+        Vector3d p = generalF() * X;
+        p.z() += 0.8 * X.x() * X.x();  // bending
+        p += 0.004 * random();
+        d.x.push_back(p);
+        d.v.push_back(20.0 * random());
+    }
+    return d;
+}
+
+void expectForcesNear(const Nodes& f, const Nodes& reference, double relative, const char* what) {
+    const double scale = maxNorm(reference);
+    ASSERT_GT(scale, 1.0) << what;
+    for (std::size_t i = 0; i < f.size(); ++i)
+        EXPECT_LE((f[i] - reference[i]).norm(), relative * scale) << what << ", node " << i;
+}
+
+// The batched kernels (kHex8Lanes elements per vector) against the scalar
+// instantiation of the same templates, element by element. The arithmetic is
+// the same; only the compiler's choice of fused multiply-adds may differ
+// between the two, so they agree to round-off, not necessarily to the bit.
+void expectBatchesMatchScalarPath(const Hex8Block& block, const Nodes& x, const Nodes& v, double beta) {
+    const std::size_t nodes = x.size();
+    Nodes si = zeros(nodes), sd = zeros(nodes);
+    const Hex8ForceResult s = detail::hex8OnePointScalarForces(block, x, v, beta, si, sd);
+    Nodes fi = zeros(nodes), fd = zeros(nodes);
+    const Hex8ForceResult fused = block.accumulateForces(x, v, beta, fi, fd);
+    Nodes gi = zeros(nodes), gd = zeros(nodes);
+    const Hex8ForceResult apart = block.accumulateInternalForces(x, gi);
+    block.accumulateDampingForces(x, v, beta, gd);
+
+    constexpr double kRel = 1e-12;
+    expectForcesNear(fi, si, kRel, "fused internal");
+    expectForcesNear(fd, sd, kRel, "fused damping");
+    expectForcesNear(gi, si, kRel, "internal");
+    expectForcesNear(gd, sd, kRel, "damping");
+    for (const Hex8ForceResult* r : {&fused, &apart}) {
+        EXPECT_NEAR(r->strain_energy, s.strain_energy, kRel * s.strain_energy);
+        EXPECT_NEAR(r->min_det_F, s.min_det_F, kRel);
+        EXPECT_EQ(r->min_det_F_element, s.min_det_F_element);
+    }
+}
+
+TEST(Hex8Block, VectorisedOnePointKernelMatchesScalarPath) {
+    const RandomBlock d = randomBlock();
+    const Hex8Block block(d.mesh.conn, d.mesh.X, MooneyRivlin{}, Hex8Integration::OnePointHourglass);
+    const int n = block.elementCount();
+    ASSERT_GT(n, 2 * detail::kHex8Lanes);
+    ASSERT_NE(n % detail::kHex8Lanes, 0);  // a padded last group
+    Nodes f = zeros(d.x.size());
+    ASSERT_GT(block.accumulateInternalForces(d.x, f).strain_energy, 1.0);  // a real load, ~1e3 J
+    expectBatchesMatchScalarPath(block, d.x, d.v, 2e-4);
+}
+
+TEST(Hex8Block, VectorisedOnePointKernelFindsSmallestDetFInBatchAndInRemainder) {
+    // The corner node of the mesh that only element e has is moved half way
+    // to the element's centroid: det F at that corner drops to about a
+    // quarter of the deformation's (1 − 1.5·0.5 for a cube), ≈ 0.3 against
+    // ≈ 1.2 everywhere else.
+    const RandomBlock base = randomBlock();
+    const Mesh& m = base.mesh;
+    struct Case {
+        int element;
+        int node;
+    };
+    const Case cases[] = {{m.nx * (m.ny - 1), m.id(0, m.ny, 0)},              // element 10
+                          {m.nx * m.ny * m.nz - 1, m.id(m.nx, m.ny, m.nz)}};  // element 29
+    const int n = static_cast<int>(m.conn.size());
+    constexpr int kL = detail::kHex8Lanes;
+    ASSERT_LE((cases[0].element / kL + 1) * kL, n) << "element 10 must lie in a full group";
+    ASSERT_GE(cases[1].element, n / kL * kL) << "element 29 must lie in the padded last group";
+    const Hex8Block block(m.conn, m.X, MooneyRivlin{}, Hex8Integration::OnePointHourglass);
+    for (const Case& c : cases) {
+        Nodes x = base.x;
+        Vector3d centroid = Vector3d::Zero();
+        for (int node : m.conn[c.element]) centroid += base.x[node] / 8.0;
+        x[c.node] += 0.5 * (centroid - x[c.node]);
+        Nodes f = zeros(x.size());
+        const Hex8ForceResult r = block.accumulateInternalForces(x, f);
+        EXPECT_EQ(r.min_det_F_element, c.element);
+        EXPECT_GT(r.min_det_F, 0.1);
+        EXPECT_LT(r.min_det_F, 0.5);
+        expectBatchesMatchScalarPath(block, x, base.v, 2e-4);
     }
 }
 
