@@ -589,10 +589,9 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     res.series.rows.reserve(n_out + 1);
 
     m.system.realize(integ.getState(), Stage::Acceleration);
-    double fe_energy = feEnergy(fe);  // at the last exchange
     auto books = [&](const State& st, const Snapshot& snap) {
         EnergyBooks e = energyBooks(m, st, snap, log.event_energy_loss);
-        e.fe = fe_energy;
+        e.fe = feEnergy(fe);  // as of the last exchange
         return e;
     };
     const double balance0 = books(integ.getState(), snapshot(m, integ.getState())).balance();
@@ -828,7 +827,6 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                 log.note(t, "liftoff");
             }
             t_exchange = t;
-            fe_energy = feEnergy(fe);
             writeVtk(t);
             fe_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
         };

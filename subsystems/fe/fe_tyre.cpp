@@ -335,11 +335,11 @@ void FeTyre::evaluateForces(double dt) {
     const DeckContactReport c = contact_ ? contact_->step(dt, x_, v_half_, m_, f_ext_) : DeckContactReport{};
     status_.deck_load = c.normal_load;
     status_.nodes_in_contact = c.nodes_in_contact;
-    if (p_.gravity != 0)
-        for (std::size_t i = 0; i < n; ++i)
-            if (!is_rim_[i]) f_ext_[i].z() -= m_[i] * p_.gravity;
-    for (std::size_t i = 0; i < n; ++i)
-        if (!is_rim_[i]) a_[i] = (f_ext_[i] - f_int_[i] - f_damp_[i]) * inv_m_[i];
+    // The free nodes' accelerations, their weight included (a bead node's
+    // f_ext − f_int − f_damp is its load on the rim; its inertia and weight
+    // are the wheel's, and its a_ is not used).
+    const Vector3d gravity(0, 0, -p_.gravity);
+    for (std::size_t i = 0; i < n; ++i) a_[i] = (f_ext_[i] - f_int_[i] - f_damp_[i]) * inv_m_[i] + gravity;
 }
 
 void FeTyre::substep(double dt, const RigidMotion& rim_end) {
@@ -362,11 +362,13 @@ void FeTyre::substep(double dt, const RigidMotion& rim_end) {
     }
     status_.time += dt;
     evaluateForces(dt);
-    double damping_power = 0;
+    double damping_power = 0, vmax = 0;
     for (std::size_t i = 0; i < n; ++i) {
         if (is_rim_[i]) continue;
         damping_power += f_damp_[i].dot(v_half_[i]);
         v_[i] = v_half_[i] + 0.5 * dt * a_[i];
+        const double v2 = v_[i].squaredNorm();
+        if (!(v2 <= vmax)) vmax = v2;  // a NaN sticks
     }
     damping_dissipation_ += damping_power * dt;
     for (std::size_t k = 0; k < mesh_.rim_nodes.size(); ++k) {
@@ -374,10 +376,8 @@ void FeTyre::substep(double dt, const RigidMotion& rim_end) {
         work -= 0.5 * rimForce(i).dot(x_[i] - rim_before[k]);
     }
     rim_work_ += work;
-    // Unstable growth shows first in the speeds: far beyond anything a tyre
-    // on a deck reaches (the wheel's rim speed is below 150 m/s).
-    double vmax = 0;
-    for (std::size_t i = 0; i < n; ++i) vmax = std::max(vmax, v_[i].squaredNorm());
+    // Unstable growth shows first in the free nodes' speeds: far beyond
+    // anything a tyre on a deck reaches (the wheel's rim speed is below 150 m/s).
     if (!(vmax < 1e6)) {
         std::ostringstream m;
         m << p_.name << ": the FE solution diverged (node speed " << std::sqrt(vmax) << " m/s) at t = " << status_.time
@@ -405,8 +405,8 @@ Wrench FeTyre::advance(double H, const RigidMotion& m0, const RigidMotion& m1) {
     return mean;
 }
 
-void FeTyre::moveRigidly(const RigidMotion& at) {
-    // x = R_new·R_oldᵀ·(x − p_old) + p_new for every node, at rest.
+void FeTyre::placeRigidly(const RigidMotion& at) {
+    // x = R_new·R_oldᵀ·(x − p_old) + p_new for every node, moving with the rim.
     const Matrix3d dR = at.R * rim_.R.transpose();
     for (std::size_t i = 0; i < x_.size(); ++i) {
         x_[i] = dR * (x_[i] - rim_.p) + at.p;
@@ -417,6 +417,10 @@ void FeTyre::moveRigidly(const RigidMotion& at) {
     // of a pressed footprint's statics).
     if (contact_) contact_->moveRigidly(dR, rim_.p, at.p);
     rim_ = at;
+}
+
+void FeTyre::moveRigidly(const RigidMotion& at) {
+    placeRigidly(at);
     evaluateForces(dt_);
 }
 
@@ -463,14 +467,7 @@ Wrench FeTyre::carry(double H, const RigidMotion& m1) {
     };
     const RigidMotion m0 = rim_;
     const Moments s0 = moments(m0.p);
-    const Matrix3d dR = m1.R * m0.R.transpose();
-    for (std::size_t i = 0; i < x_.size(); ++i) {
-        x_[i] = dR * (x_[i] - m0.p) + m1.p;
-        v_[i] = m1.v + m1.w.cross(x_[i] - m1.p);
-        v_half_[i] = v_[i];
-    }
-    if (contact_) contact_->moveRigidly(dR, m0.p, m1.p);
-    rim_ = m1;
+    placeRigidly(m1);
     status_.time += H;
     const Moments s1 = moments(m1.p);
     // Newton on the tyre: ΔP/H = F_rim + m·g; about the moving centre c,

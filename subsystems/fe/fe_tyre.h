@@ -210,6 +210,7 @@ public:
 private:
     void evaluateForces(double dt);            // f_int, f_ext, accelerations at x_
     void prescribeRim(const RigidMotion& m);   // bead nodes to the rigid motion
+    void placeRigidly(const RigidMotion& at);  // every node moved with the rim to `at`
     double estimateCriticalStep();
     void relaxAtRest(double max_duration);  // damped, rim held, until at rest
     void substep(double dt, const RigidMotion& rim_end);
