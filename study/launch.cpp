@@ -328,6 +328,9 @@ std::string wheelName(const ModelSpec& spec, const FeWheel& w) {
 constexpr double kAirborneBeforeCarry = 0.02;  // s
 constexpr double kCarryClearance = 0.03;       // m
 constexpr double kThawClearance = 0.015;       // m
+// Macro steps while all are carried, in coupling steps: 1 ms at the default
+// 0.1 ms, 5 mm of a 5 m/s descent, a third of kThawClearance.
+constexpr int kCarriedCouplingSteps = 10;
 
 // The FE tyres placed on the wheels of a solved hook-up: each a copy of its
 // gear's inflated tyre, placed just clear of the deck under its wheel and
@@ -707,8 +710,14 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
         hooks.exchange = [&](State& adv) {
             const auto w0 = std::chrono::steady_clock::now();
             m.system.realize(adv, Stage::Velocity);
-            const double H = std::min(spec.simulation.coupling_step, spec.simulation.t_end - adv.getTime());
-            if (H <= 1e-12) return;
+            // With every tyre carried rigidly (in the air) nothing stiff
+            // couples the FE side to the aircraft: the macro step grows to
+            // kCarriedCouplingSteps coupling steps until one is integrated again.
+            bool all_carried = true;
+            for (const FeWheel& w : fe) all_carried = all_carried && (w.image_of >= 0 || w.tyre.carried());
+            const double H_step = (all_carried ? kCarriedCouplingSteps : 1) * spec.simulation.coupling_step;
+            const double H = std::min(H_step, spec.simulation.t_end - adv.getTime());
+            if (H <= 1e-12) return H_step;
             for (std::size_t k = 0; k < fe.size(); ++k) {
                 fe::RigidMotion w = wheelMotion(m, adv, fe[k].gear, fe[k].wheel);
                 w.p += H * w.v;
@@ -748,10 +757,18 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                     W[k] = tyre.advance(H, fe[k].m0, m1[k]);
                 }
             };
+            // Carried tyres cost microseconds: a second thread only for two
+            // or more integrated ones.
+            std::size_t integrated = 0;
+            for (std::size_t k : active) integrated += fe[k].tyre.carried() ? 0 : 1;
             try {
-                std::future<void> other = std::async(std::launch::async, work, 1, 2);
-                work(0, 2);
-                other.get();
+                if (integrated < 2) {
+                    work(0, 1);
+                } else {
+                    std::future<void> other = std::async(std::launch::async, work, 1, 2);
+                    work(0, 2);
+                    other.get();
+                }
             } catch (const RunError&) {
                 throw;
             } catch (const std::runtime_error& e) {
@@ -829,6 +846,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             t_exchange = t;
             writeVtk(t);
             fe_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+            return H;
         };
     }
     try {

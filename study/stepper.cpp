@@ -50,16 +50,28 @@ void runWithDenseOutput(const System& system, Integrator& integ, double t_end, d
     };
 
     const double H = hooks.macro_step;
-    long macro = H > 0 ? static_cast<long>(std::floor(t0 / H + 1e-9)) + 1 : 0;
-    if (H > 0 && hooks.exchange) {  // the first exchange, at the start
-        hooks.exchange(integ.updAdvancedState());
-        integ.reinitialize(Stage::Dynamics, false);
-        system.realize(adv, Stage::Acceleration);
+    const bool coupled = hooks.exchange || H > 0;
+    double boundary = Infinity;
+    // At a boundary (and at the start): the exchange, which sets the next one.
+    auto exchange = [&]() {
+        double h = H;
+        if (hooks.exchange) {
+            h = hooks.exchange(integ.updAdvancedState());
+            integ.reinitialize(Stage::Dynamics, false);
+            system.realize(adv, Stage::Acceleration);
+            if (hooks.sync) hooks.sync(adv, rep);
+            f0 = adv.getYDot();
+        }
+        if (!(h > 0)) throw std::runtime_error(fmt::format("macro step {} s at t = {} s is not > 0", h, adv.getTime()));
+        boundary = std::min(adv.getTime() + h, t_end);
+    };
+    if (hooks.exchange) {
+        exchange();
         rep = adv;
-        f0 = adv.getYDot();
+    } else if (H > 0) {
+        boundary = std::min((std::floor(t0 / H + 1e-9) + 1) * H, t_end);
     }
     while (k <= n) {
-        const double boundary = H > 0 ? std::min(macro * H, t_end) : Infinity;
         const Integrator::SuccessfulStepStatus status = integ.stepTo(t_end, boundary);
         emit();
         if (status == Integrator::ReachedEventTrigger) {
@@ -75,15 +87,8 @@ void runWithDenseOutput(const System& system, Integrator& integ, double t_end, d
             f0 = adv.getYDot();
             if (hooks.step) hooks.step(adv);
         }
-        if (H > 0 && adv.getTime() >= boundary - 1e-12 * t_end) {
-            ++macro;
-            if (hooks.exchange) {
-                hooks.exchange(integ.updAdvancedState());
-                integ.reinitialize(Stage::Dynamics, false);
-                system.realize(adv, Stage::Acceleration);
-                if (hooks.sync) hooks.sync(adv, rep);
-                f0 = adv.getYDot();
-            }
+        if (coupled && adv.getTime() >= boundary - 1e-12 * t_end) {
+            if (adv.getTime() < t_end) exchange();
             continue;
         }
         if (status == Integrator::EndOfSimulation) {

@@ -23,13 +23,15 @@ struct StepperHooks {
     /// Copy the discrete variables that change at every step (auto-update
     /// variables) from the advanced state to the report state.
     std::function<void(const SimTK::State& advanced, SimTK::State& report)> sync;
-    /// Multirate coupling: at the start and every macro_step (s; 0: none) the
-    /// integrator ends a step exactly on the boundary k·macro_step and
-    /// exchange() may change the advanced state's discrete variables there
-    /// (the held loads of the FE tyres for the coming step); the integrator is
-    /// then re-initialized from Dynamics stage.
+    /// Multirate coupling: at the start and then at every boundary the
+    /// integrator ends a step exactly on the boundary and exchange() may
+    /// change the advanced state's discrete variables there (the held loads
+    /// of the FE tyres for the coming macro step); it returns the length of
+    /// that macro step (s, > 0), which puts the next boundary. The integrator
+    /// is then re-initialized from Dynamics stage. Without exchange(), the
+    /// boundaries are every macro_step (s; 0: none).
     double macro_step = 0;
-    std::function<void(SimTK::State& advanced)> exchange;
+    std::function<double(SimTK::State& advanced)> exchange;
 };
 
 /// Run the initialized integrator to t_end (the integrator's final time is
