@@ -25,6 +25,7 @@ catapult_test_suite(unit_tests unit
   test_oleo_strut.cpp
   test_reader.cpp
   test_release_element.cpp
+  test_stepper.cpp
   test_tail_bumper.cpp
   test_units.cpp
 )
