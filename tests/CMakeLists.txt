@@ -58,7 +58,7 @@ catapult_test_suite(cli_tests cli
 add_dependencies(cli_tests catapult)
 
 # GCC bug 105593 (see the top-level CMakeLists.txt): Eigen's AVX-512 dense
-# solver inlined into this file draws a false "'__Y' is used uninitialized".
+# solvers inlined into these files draw a false "'__Y' is used uninitialized".
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
-  set_source_files_properties(test_convergence.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
+  set_source_files_properties(test_convergence.cpp fe/test_membrane.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
 endif()

@@ -1,14 +1,13 @@
 #include "subsystems/fe/hex8.h"
 
+#include "subsystems/fe/simd.h"
+
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/SVD>
 
-#include <immintrin.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -204,35 +203,23 @@ HourglassModuli hourglassModuli(const MooneyRivlin& material) {
 // 136, 226 with -O2 and 145, 173, 266 with -O2 -march=native): 28.5, 30, 50
 // with -O2 -march=native (-O3 the same). Alternatives, in alternating runs:
 // the packs built and taken apart value by value instead of the transposing
-// gather and the interleaved scatter below, 29.5, 32, 59.5; that and 4 lanes
+// gather and the interleaved scatter (simd.h), 29.5, 32, 59.5; that and 4 lanes
 // (AVX2 width), 33.5, 37, 66.
 using Pack = detail::Hex8Pack;
 constexpr int kLanes = detail::kHex8Lanes;
 using OnePointPack = detail::Hex8OnePointData<Pack>;
 using OnePointScalar = detail::Hex8OnePointData<double>;
-// Shuffles of these types use __builtin_shufflevector (GCC ≥ 12, Clang).
-typedef double Quad __attribute__((vector_size(4 * sizeof(double))));
-typedef double Pair __attribute__((vector_size(2 * sizeof(double))));
-
-template <class T>
-struct LaneCount {
-    static constexpr int value = 1;
-};
-template <>
-struct LaneCount<Pack> {
-    static constexpr int value = kLanes;
-};
-
-HEX8_ALWAYS_INLINE double laneOf(double u, int) { return u; }
-HEX8_ALWAYS_INLINE double laneOf(const Pack& u, int l) { return u[l]; }
+static_assert(std::is_same_v<Pack, simd::Pack> && kLanes == simd::kLanes);
+// The lane helpers and the gather and scatter of node vectors (simd.h).
+using simd::gatherComponents;
+using simd::LaneCount;
+using simd::laneOf;
+using simd::LaneNodes;
+using simd::scatterComponents;
 
 // Lane-wise std::min(a, b): a unless b < a.
 HEX8_ALWAYS_INLINE double minOf(double a, double b) { return b < a ? b : a; }
 HEX8_ALWAYS_INLINE Pack minOf(const Pack& a, const Pack& b) { return b < a ? b : a; }
-
-// The node index lists of the elements in the lanes.
-template <class T>
-using LaneNodes = const int* [LaneCount<T>::value];
 
 // Hourglass energy of one element and its gradient, from the mode amplitudes
 // Q̃_α (reference, in the element's axes, Qt[i][α] its component i; α = 0, 1,
@@ -282,95 +269,6 @@ HEX8_ALWAYS_INLINE T dot8(const T (&u)[8], const T (&v)[8]) {
     #pragma GCC unroll 8
     for (int a = 1; a < 8; ++a) s += u[a] * v[a];
     return s;
-}
-
-template <std::size_t... L>
-HEX8_ALWAYS_INLINE Pack packOf(const double* const (&p)[kLanes], int i, std::index_sequence<L...>) {
-    return Pack{p[L][i]...};
-}
-
-// Node positions (or velocities) of the lanes' elements by component,
-// xs[i][a] = (x_{c[a]})ᵢ.
-template <class T>
-HEX8_ALWAYS_INLINE void gatherComponents(const LaneNodes<T>& c, const Vector3d* x, T (&xs)[3][8]) {
-    if constexpr (std::is_same_v<T, double>) {
-        #pragma GCC unroll 8
-        for (int a = 0; a < 8; ++a) {
-            const double* p = x[c[0][a]].data();
-            xs[0][a] = p[0];
-            xs[1][a] = p[1];
-            xs[2][a] = p[2];
-        }
-#if defined(__AVX512F__) && defined(__AVX512VL__)
-    } else if constexpr (LaneCount<T>::value == 8) {
-        // Each node as one 4-wide load (x, y, z, 0) (masked: the fourth double
-        // may lie past the array), then transposed: 8 loads and 11 shuffles
-        // per node instead of 24 loads and 21 shuffles value by value.
-        #pragma GCC unroll 8
-        for (int a = 0; a < 8; ++a) {
-            Quad q[8];
-            #pragma GCC unroll 8
-            for (int l = 0; l < 8; ++l) q[l] = (Quad)_mm256_maskz_loadu_pd(0x7, x[c[l][a]].data());
-            T A[4];  // lanes l and l + 4
-            #pragma GCC unroll 4
-            for (int l = 0; l < 4; ++l) A[l] = __builtin_shufflevector(q[l], q[l + 4], 0, 1, 2, 3, 4, 5, 6, 7);
-            const T u0 = __builtin_shufflevector(A[0], A[1], 0, 8, 2, 10, 4, 12, 6, 14);  // x0 x1 z0 z1 x4 x5 z4 z5
-            const T u1 = __builtin_shufflevector(A[0], A[1], 1, 9, 3, 11, 5, 13, 7, 15);  // y0 y1 0 0 y4 y5 0 0
-            const T u2 = __builtin_shufflevector(A[2], A[3], 0, 8, 2, 10, 4, 12, 6, 14);  // x2 x3 z2 z3 x6 x7 z6 z7
-            const T u3 = __builtin_shufflevector(A[2], A[3], 1, 9, 3, 11, 5, 13, 7, 15);  // y2 y3 0 0 y6 y7 0 0
-            xs[0][a] = __builtin_shufflevector(u0, u2, 0, 1, 8, 9, 4, 5, 12, 13);
-            xs[1][a] = __builtin_shufflevector(u1, u3, 0, 1, 8, 9, 4, 5, 12, 13);
-            xs[2][a] = __builtin_shufflevector(u0, u2, 2, 3, 10, 11, 6, 7, 14, 15);
-        }
-#endif
-    } else {
-        #pragma GCC unroll 8
-        for (int a = 0; a < 8; ++a) {
-            const double* p[kLanes];
-            #pragma GCC unroll 8
-            for (int l = 0; l < kLanes; ++l) p[l] = x[c[l][a]].data();
-            #pragma GCC unroll 3
-            for (int i = 0; i < 3; ++i) xs[i][a] = packOf(p, i, std::make_index_sequence<kLanes>{});
-        }
-    }
-}
-
-// f_{c[a]} += fs[·][a] for the first `lanes` lanes, lane after lane (so the
-// additions into a node shared by elements come in element order).
-template <class T>
-HEX8_ALWAYS_INLINE void scatterComponents(const LaneNodes<T>& c, int lanes, const T (&fs)[3][8], Vector3d* f) {
-    if constexpr (LaneCount<T>::value == 8) {
-        // x and y of each lane side by side (xy[a][l % 2], doubles 2·(l / 2)
-        // and 2·(l / 2) + 1) for one 2-wide addition per node.
-        Pack xy[8][2];
-        #pragma GCC unroll 8
-        for (int a = 0; a < 8; ++a) {
-            xy[a][0] = __builtin_shufflevector(fs[0][a], fs[1][a], 0, 8, 2, 10, 4, 12, 6, 14);  // x0 y0 x2 y2 …
-            xy[a][1] = __builtin_shufflevector(fs[0][a], fs[1][a], 1, 9, 3, 11, 5, 13, 7, 15);  // x1 y1 x3 y3 …
-        }
-        for (int l = 0; l < lanes; ++l) {
-            #pragma GCC unroll 8
-            for (int a = 0; a < 8; ++a) {
-                double* p = f[c[l][a]].data();
-                Pair sum, add;
-                std::memcpy(&sum, p, sizeof sum);
-                std::memcpy(&add, reinterpret_cast<const char*>(&xy[a][l % 2]) + (l / 2) * sizeof add, sizeof add);
-                sum += add;
-                std::memcpy(p, &sum, sizeof sum);
-                p[2] += fs[2][a][l];
-            }
-        }
-    } else {
-        for (int l = 0; l < lanes; ++l) {
-            #pragma GCC unroll 8
-            for (int a = 0; a < 8; ++a) {
-                double* p = f[c[l][a]].data();
-                p[0] += laneOf(fs[0][a], l);
-                p[1] += laneOf(fs[1][a], l);
-                p[2] += laneOf(fs[2][a], l);
-            }
-        }
-    }
 }
 
 // F = Σₐ xₐ ⊗ Bₐ.

@@ -1,7 +1,10 @@
 #include "subsystems/fe/membrane.h"
 
+#include "subsystems/fe/simd.h"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -49,6 +52,164 @@ void requireParameter(bool ok, const char* name, double value, const char* allow
     }
 }
 
+// Layout of the force and energy kernels (lane types, gather and scatter of
+// simd.h). The arithmetic of one quad (quadKernel) is written once on a lane
+// type T: double for one quad, or Pack (kLanes = 8 doubles, one AVX-512
+// register) for a group of 8 consecutive quads in lockstep, quad 8b + l of
+// group b in lane l. The reference data is a structure of packs per group
+// (MembraneBlock::kernel_), the group's node offsets beside it
+// (group_nodes_); the last group's lanes past the end of the block repeat the
+// last quad, are computed, and are left out of the energy (firstLanes) and of
+// the forces (only the real lanes are scattered). A group gathers its nodes'
+// positions into packs, xs[i][a] = component i of local node a in every lane
+// (one 4-wide load per node, 7 shuffles per local node), and its forces are
+// added to the nodes lane after lane, so that quads sharing a node add in
+// element order, as in the scalar instantiation (T = double, quad by quad
+// from the connectivity: detail::membraneScalarInternalForces, the tests'
+// reference). The additions of a group wait in a buffer until the next
+// group is computed, so that the processor overlaps the two.
+// Per quad (nodes 1–4): b₁ = (x₃ − x₁) + (x₂ − x₄), b₂ = (x₃ − x₁) − (x₂ − x₄),
+// b₃ = (x₁ + x₃) − (x₂ + x₄), q = (δ₁₁, δ₂₂, δ₃₃, 2δ₁₂, 2δ₁₃, 2δ₂₃),
+// δ_ij = b_i·b_j − B_i·B_j, m = K·q, U = ¼·q·m. Since ∂U/∂q = ½·m and
+// ∂δ_ij/∂b_i = b_j (2b_i for i = j), ∂U/∂b₁ = m₀·b₁ + m₃·b₂ + m₄·b₃,
+// ∂U/∂b₂ = m₃·b₁ + m₁·b₂ + m₅·b₃, ∂U/∂b₃ = m₄·b₁ + m₅·b₂ + m₂·b₃, and
+// f_a = ξ_a·∂U/∂b₁ + η_a·∂U/∂b₂ + ξ_a·η_a·∂U/∂b₃: about 130 arithmetic
+// operations per quad, the Gauss sum being folded into K at construction.
+// Measured (bench_fe BM_MembraneInternalForces, BM_MembraneStrainEnergy: the
+// default tyre's 768 fabric quads, inflated and irregularly deformed, the
+// force benchmark zeroing its force array every evaluation; ns per quad,
+// medians of 5 repetitions, -O2 -march=native, runs alternating): forces
+// 7.5 (7.3–8.1 over eight runs), energy only 2.85; the scalar kernel this
+// replaced (one quad at a time, its four Gauss points 4-wide) 21.9 and 7.55. Alternatives, in alternating
+// runs: hex8's gather and scatter (simd.h gatherComponents and
+// scatterComponents: per-lane index lists, masked 4-wide loads, forces added
+// straight from the registers) 9.5 and 3.7; AVX-512 gather instructions
+// instead of the 4-wide loads, the gather alone 2.0 instead of 1.7; a masked
+// 3-wide read-modify-write per node instead of 2-wide + 1, 37 % slower.
+using Pack = detail::MembranePack;
+constexpr int kLanes = detail::kMembraneLanes;
+static_assert(std::is_same_v<Pack, simd::Pack> && kLanes == simd::kLanes);
+using KernelPack = detail::MembraneKernelData<Pack>;
+using KernelScalar = detail::MembraneKernelData<double>;
+using simd::firstLanes;
+using simd::gatherComponents;
+using simd::scatterComponents;
+
+// Index of K_pq (p ≤ q) in MembraneKernelData::stiffness.
+constexpr int stiffnessIndex(int p, int q) { return p * 6 - p * (p - 1) / 2 + (q - p); }
+
+// u·v − ref, as one chain of multiply-adds.
+template <class T>
+FE_SIMD_ALWAYS_INLINE T deltaOf(const T (&u)[3], const T (&v)[3], const T& ref) {
+    return u[0] * v[0] + (u[1] * v[1] + (u[2] * v[2] - ref));
+}
+
+// The lanes' strain energies (returned, J) from their node positions xs;
+// with kForces also their nodal forces fs = ∂U/∂x.
+template <bool kForces, class T>
+FE_SIMD_ALWAYS_INLINE T quadKernel(const detail::MembraneKernelData<T>& k, const T (&xs)[3][4], T (&fs)[3][4]) {
+    T b[3][3];  // b[j][i]: component i of b_{j+1}
+    #pragma GCC unroll 3
+    for (int i = 0; i < 3; ++i) {
+        const T p = xs[i][2] - xs[i][0], r = xs[i][1] - xs[i][3];
+        b[0][i] = p + r;
+        b[1][i] = p - r;
+        b[2][i] = (xs[i][0] + xs[i][2]) - (xs[i][1] + xs[i][3]);
+    }
+    T q[6];
+    q[0] = deltaOf(b[0], b[0], k.ref_dot[0]);
+    q[1] = deltaOf(b[1], b[1], k.ref_dot[1]);
+    q[2] = deltaOf(b[2], b[2], k.ref_dot[2]);
+    q[3] = 2.0 * deltaOf(b[0], b[1], k.ref_dot[3]);
+    q[4] = 2.0 * deltaOf(b[0], b[2], k.ref_dot[4]);
+    q[5] = 2.0 * deltaOf(b[1], b[2], k.ref_dot[5]);
+    T m[6];
+    #pragma GCC unroll 6
+    for (int p = 0; p < 6; ++p) {
+        T sum = k.stiffness[stiffnessIndex(0, p)] * q[0];
+        #pragma GCC unroll 6
+        for (int r = 1; r < 6; ++r)
+            sum += k.stiffness[r < p ? stiffnessIndex(r, p) : stiffnessIndex(p, r)] * q[r];
+        m[p] = sum;
+    }
+    const T U = 0.25 * (q[0] * m[0] + q[1] * m[1] + q[2] * m[2] + q[3] * m[3] + q[4] * m[4] + q[5] * m[5]);
+    if constexpr (kForces) {
+        #pragma GCC unroll 3
+        for (int i = 0; i < 3; ++i) {
+            const T A = m[0] * b[0][i] + m[3] * b[1][i] + m[4] * b[2][i];  // ∂U/∂b₁
+            const T B = m[3] * b[0][i] + m[1] * b[1][i] + m[5] * b[2][i];  // ∂U/∂b₂
+            const T C = m[4] * b[0][i] + m[5] * b[1][i] + m[2] * b[2][i];  // ∂U/∂b₃
+            const T ApB = A + B, AmB = A - B;
+            fs[i][0] = C - ApB;
+            fs[i][1] = AmB - C;
+            fs[i][2] = ApB + C;
+            fs[i][3] = -(AmB + C);
+        }
+    }
+    return U;
+}
+
+// Energy (and, with kForces, forces into f) of all quads, in groups of kLanes
+// (the last group padded with the last quad, computed and dropped). Software
+// pipelined: a group's forces wait in a buffer and are added to the nodes
+// after the next group is computed, which the processor overlaps with that
+// computation (the order of the additions is unchanged).
+template <bool kForces>
+double quadPass(int n, const std::vector<KernelPack>& data, const std::vector<detail::MembraneGroupNodes>& nodes,
+                const Eigen::Vector3d* x, Eigen::Vector3d* f) {
+    const int groups = static_cast<int>(data.size());
+    if (groups == 0) return 0.0;
+    const double* xd = x->data();
+    double* fd = kForces ? f->data() : nullptr;
+    simd::ForceBuffer<4> buffer;
+    Pack U{};
+    for (int b = 0; b < groups; ++b) {
+        const detail::MembraneGroupNodes& g = nodes[b];
+        Pack xs[3][4];
+        if (g.guarded)
+            simd::gatherAt<true>(g.offset, xd, xs);
+        else
+            simd::gatherAt<false>(g.offset, xd, xs);
+        Pack fs[3][4];
+        U += firstLanes(quadKernel<kForces>(data[b], xs, fs), std::min(kLanes, n - b * kLanes));
+        if constexpr (kForces) {
+            if (b > 0) simd::scatterAt(buffer, nodes[b - 1].offset, kLanes, fd);
+            simd::bufferForces(fs, buffer);
+        }
+    }
+    if constexpr (kForces) simd::scatterAt(buffer, nodes[groups - 1].offset, n - (groups - 1) * kLanes, fd);
+    double sum = 0.0;
+    for (int l = 0; l < kLanes; ++l) sum += U[l];
+    return sum;
+}
+
+// Calls op(packed, scalar) for every number of the quad data.
+template <class P, class S, class Op>
+void forEachNumber(P& packed, S& scalar, Op op) {
+    for (int i = 0; i < 21; ++i) op(packed.stiffness[i], scalar.stiffness[i]);
+    for (int i = 0; i < 6; ++i) op(packed.ref_dot[i], scalar.ref_dot[i]);
+}
+
+// Quad by quad through the scalar instantiation (the node indices from the
+// connectivity, not the groups' offsets).
+template <bool kForces>
+double quadPassScalar(const std::vector<std::array<int, 4>>& quads, const std::vector<KernelPack>& data,
+                      const Eigen::Vector3d* x, Eigen::Vector3d* f) {
+    double U = 0.0;
+    for (std::size_t e = 0; e < quads.size(); ++e) {
+        KernelScalar k;
+        const int l = static_cast<int>(e % kLanes);
+        forEachNumber(data[e / kLanes], k, [l](const Pack& packed, double& scalar) { scalar = packed[l]; });
+        const int* c[1] = {quads[e].data()};
+        double xs[3][4];
+        gatherComponents(c, x, xs);
+        double fs[3][4];
+        U += quadKernel<kForces>(k, xs, fs);
+        if constexpr (kForces) scatterComponents(c, 1, fs, f);
+    }
+    return U;
+}
+
 }  // namespace
 
 MembraneBlock::MembraneBlock(std::vector<Quad> quads, const std::vector<Eigen::Vector3d>& X,
@@ -69,7 +230,9 @@ MembraneBlock::MembraneBlock(std::vector<Quad> quads, const std::vector<Eigen::V
     c33_ = E / (2.0 * (1.0 + nu));
     wave_speed_ = std::sqrt(c11_ / mat_.density);
 
-    kernel_.resize(quads_.size());
+    const std::size_t n = quads_.size();
+    kernel_.resize((n + kLanes - 1) / kLanes);
+    group_nodes_.resize(kernel_.size());
     J_inv_.resize(4 * quads_.size());
     dA_.resize(4 * quads_.size());
     const double t = mat_.thickness;
@@ -100,7 +263,15 @@ MembraneBlock::MembraneBlock(std::vector<Quad> quads, const std::vector<Eigen::V
                                         " has zero reference area");
         }
         const Eigen::Vector3d n_mean = d.normalized();
-        ElementKernel& k = kernel_[e];
+        // K = Σ_g L_gᵀ·D_g·L_g: v_g = L_g·q are the convected strains at Gauss
+        // point g, v = (u_ξξ, u_ηη, 2u_ξη) = 32·(E_ξξ, E_ηη, 2E_ξη), from
+        // x_ξ·x_ξ = (b₁·b₁ + 2η·b₁·b₃ + η²·b₃·b₃)/16 and its like:
+        //   u_ξξ = δ₁₁ + 2η·δ₁₃ + η²·δ₃₃,  u_ηη = δ₂₂ + 2ξ·δ₂₃ + ξ²·δ₃₃,
+        //   2u_ξη = 2δ₁₂ + 2ξ·δ₁₃ + 2η·δ₂₃ + 2ξη·δ₃₃;
+        // D_g = t·dA·Tᵀ·C·T/512 (T maps the convected strain to the local one;
+        // the 1/512 and the ¼ absorb the 32² of v and the ½ of ½S:E), so that
+        // U = ¼·Σ_g v_gᵀ·D_g·v_g = ¼·qᵀ·K·q is the Gauss sum Σ_g t·½·S:E·dA.
+        Eigen::Matrix<double, 6, 6> Kq = Eigen::Matrix<double, 6, 6>::Zero();
         for (int g = 0; g < 4; ++g) {
             const Eigen::Matrix<double, 4, 2> dNdxi = shapeDerivatives(kGaussXi[g], kGaussEta[g]);
             const Eigen::Matrix<double, 3, 2> G = Xe * dNdxi;
@@ -124,13 +295,16 @@ MembraneBlock::MembraneBlock(std::vector<Quad> quads, const std::vector<Eigen::V
                  K(0, 1) * K(0, 1), K(1, 1) * K(1, 1), K(0, 1) * K(1, 1),
                  2.0 * K(0, 0) * K(0, 1), 2.0 * K(1, 0) * K(1, 1), K(0, 0) * K(1, 1) + K(1, 0) * K(0, 1);
             const Eigen::Matrix3d D = (t * dA_[4 * e + g] / 512.0) * (T.transpose() * C_local * T);
-            k.k11(g) = D(0, 0);
-            k.k22(g) = D(1, 1);
-            k.k33(g) = D(2, 2);
-            k.k12(g) = 0.5 * (D(0, 1) + D(1, 0));
-            k.k13(g) = 0.5 * (D(0, 2) + D(2, 0));
-            k.k23(g) = 0.5 * (D(1, 2) + D(2, 1));
+            const double xi = kGaussXi[g], eta = kGaussEta[g];
+            Eigen::Matrix<double, 3, 6> L;
+            L << 1.0, 0.0, eta * eta, 0.0, eta, 0.0,
+                 0.0, 1.0, xi * xi, 0.0, 0.0, xi,
+                 0.0, 0.0, 2.0 * xi * eta, 1.0, xi, eta;
+            Kq += L.transpose() * (0.5 * (D + D.transpose())) * L;
         }
+        KernelScalar k;
+        for (int p = 0; p < 6; ++p)
+            for (int r = p; r < 6; ++r) k.stiffness[stiffnessIndex(p, r)] = 0.5 * (Kq(p, r) + Kq(r, p));
         const Eigen::Vector3d P = Xe.col(2) - Xe.col(0), R = Xe.col(1) - Xe.col(3);
         const Eigen::Vector3d B1 = P + R, B2 = P - R;
         const Eigen::Vector3d B3 = (Xe.col(0) + Xe.col(2)) - (Xe.col(1) + Xe.col(3));
@@ -140,67 +314,18 @@ MembraneBlock::MembraneBlock(std::vector<Quad> quads, const std::vector<Eigen::V
         k.ref_dot[3] = B1.dot(B2);
         k.ref_dot[4] = B1.dot(B3);
         k.ref_dot[5] = B2.dot(B3);
-    }
-}
-
-// Energy (and, with kForces, forces) of all elements. Per element: the three
-// b_i, their six dot products minus the reference ones (δ_ij), then for the
-// four Gauss points at once (array lanes) the convected strain
-// v = (u_ξξ, u_ηη, 2u_ξη) = 32·(E_ξξ, E_ηη, 2E_ξη),
-//   u_ξξ = δ₁₁ + 2η·δ₁₃ + η²·δ₃₃,  u_ηη = δ₂₂ + 2ξ·δ₂₃ + ξ²·δ₃₃,
-//   u_ξη = δ₁₂ + ξ·δ₁₃ + η·δ₂₃ + ξη·δ₃₃,
-// the stress s = k·v (= t·dA·S in convected components, over 16), the energy
-// ¼·s·v, and ∂U/∂b_i = Σ_j M_ij·b_j with M the Gauss sum of
-//   M₁₁ = s₁, M₂₂ = s₂, M₁₂ = s₃, M₁₃ = η·s₁ + ξ·s₃, M₂₃ = ξ·s₂ + η·s₃,
-//   M₃₃ = η²·s₁ + ξ²·s₂ + 2ξη·s₃;
-// finally f_a = ξ_a·∂U/∂b₁ + η_a·∂U/∂b₂ + ξ_a·η_a·∂U/∂b₃.
-template <bool kForces>
-double MembraneBlock::evaluate(const Eigen::Vector3d* x, Eigen::Vector3d* f) const {
-    const Eigen::Array4d xi(kGaussXi[0], kGaussXi[1], kGaussXi[2], kGaussXi[3]);
-    const Eigen::Array4d eta(kGaussEta[0], kGaussEta[1], kGaussEta[2], kGaussEta[3]);
-    const Eigen::Array4d two_xi = 2.0 * xi, two_eta = 2.0 * eta;
-    const Eigen::Array4d xi2 = xi * xi, eta2 = eta * eta, two_xi_eta = 2.0 * xi * eta;
-    Eigen::Array4d U4 = Eigen::Array4d::Zero();
-    const std::size_t n = quads_.size();
-    for (std::size_t e = 0; e < n; ++e) {
-        const Quad& q = quads_[e];
-        const ElementKernel& k = kernel_[e];
-        const Eigen::Vector3d& x1 = x[q[0]];
-        const Eigen::Vector3d& x2 = x[q[1]];
-        const Eigen::Vector3d& x3 = x[q[2]];
-        const Eigen::Vector3d& x4 = x[q[3]];
-        const Eigen::Vector3d p = x3 - x1, r = x2 - x4;
-        const Eigen::Vector3d b1 = p + r, b2 = p - r;
-        const Eigen::Vector3d b3 = (x1 + x3) - (x2 + x4);
-        const double d11 = b1.dot(b1) - k.ref_dot[0];
-        const double d22 = b2.dot(b2) - k.ref_dot[1];
-        const double d33 = b3.dot(b3) - k.ref_dot[2];
-        const double d12 = b1.dot(b2) - k.ref_dot[3];
-        const double d13 = b1.dot(b3) - k.ref_dot[4];
-        const double d23 = b2.dot(b3) - k.ref_dot[5];
-        const Eigen::Array4d v1 = d11 + two_eta * d13 + eta2 * d33;
-        const Eigen::Array4d v2 = d22 + two_xi * d23 + xi2 * d33;
-        const Eigen::Array4d v3 = 2.0 * d12 + two_xi * d13 + two_eta * d23 + two_xi_eta * d33;
-        const Eigen::Array4d s1 = k.k11 * v1 + k.k12 * v2 + k.k13 * v3;
-        const Eigen::Array4d s2 = k.k12 * v1 + k.k22 * v2 + k.k23 * v3;
-        const Eigen::Array4d s3 = k.k13 * v1 + k.k23 * v2 + k.k33 * v3;
-        U4 += s1 * v1 + s2 * v2 + s3 * v3;
-        if (kForces) {
-            const double m11 = s1.sum(), m22 = s2.sum(), m12 = s3.sum();
-            const double m13 = (eta * s1 + xi * s3).sum();
-            const double m23 = (xi * s2 + eta * s3).sum();
-            const double m33 = (eta2 * s1 + xi2 * s2 + two_xi_eta * s3).sum();
-            const Eigen::Vector3d A = m11 * b1 + m12 * b2 + m13 * b3;
-            const Eigen::Vector3d B = m12 * b1 + m22 * b2 + m23 * b3;
-            const Eigen::Vector3d C = m13 * b1 + m23 * b2 + m33 * b3;
-            const Eigen::Vector3d ApB = A + B, AmB = A - B;
-            f[q[0]] += C - ApB;
-            f[q[1]] += AmB - C;
-            f[q[2]] += ApB + C;
-            f[q[3]] -= AmB + C;
+        // Into lane e mod kLanes of its group; the last quad also fills the
+        // lanes past the end of the block.
+        const int last_lane = e + 1 == n ? kLanes : static_cast<int>(e % kLanes) + 1;
+        detail::MembraneGroupNodes& g = group_nodes_[e / kLanes];
+        for (int l = static_cast<int>(e % kLanes); l < last_lane; ++l) {
+            forEachNumber(kernel_[e / kLanes], k, [l](Pack& packed, double scalar) { packed[l] = scalar; });
+            for (int a = 0; a < 4; ++a) {
+                g.offset[a][simd::kLoadLane[l]] = static_cast<std::int64_t>(sizeof(Eigen::Vector3d)) * q[a];
+                if (static_cast<std::size_t>(q[a]) + 1 == X.size()) g.guarded = true;
+            }
         }
     }
-    return 0.25 * U4.sum();
 }
 
 double MembraneBlock::addInternalForces(const std::vector<Eigen::Vector3d>& x,
@@ -209,7 +334,7 @@ double MembraneBlock::addInternalForces(const std::vector<Eigen::Vector3d>& x,
         throw std::invalid_argument("MembraneBlock::addInternalForces: x and f_int need " +
                                     std::to_string(num_nodes_) + " nodes");
     }
-    return evaluate<true>(x.data(), f_int.data());
+    return quadPass<true>(static_cast<int>(quads_.size()), kernel_, group_nodes_, x.data(), f_int.data());
 }
 
 double MembraneBlock::strainEnergy(const std::vector<Eigen::Vector3d>& x) const {
@@ -217,7 +342,7 @@ double MembraneBlock::strainEnergy(const std::vector<Eigen::Vector3d>& x) const 
         throw std::invalid_argument("MembraneBlock::strainEnergy: x needs " + std::to_string(num_nodes_) +
                                     " nodes");
     }
-    return evaluate<false>(x.data(), nullptr);
+    return quadPass<false>(static_cast<int>(quads_.size()), kernel_, group_nodes_, x.data(), nullptr);
 }
 
 void MembraneBlock::addLumpedMasses(std::vector<double>& m) const {
@@ -269,5 +394,26 @@ void MembraneBlock::strainStress(std::size_t e, int g, const std::vector<Eigen::
     strain = Eigen::Vector3d(E11, E22, 2.0 * E12);
     stress = Eigen::Vector3d(c11_ * E11 + c12_ * E22, c12_ * E11 + c11_ * E22, 2.0 * c33_ * E12);
 }
+
+namespace detail {
+
+double membraneScalarInternalForces(const MembraneBlock& block, const std::vector<Eigen::Vector3d>& x,
+                                    std::vector<Eigen::Vector3d>& f_int) {
+    if (x.size() != block.num_nodes_ || f_int.size() != block.num_nodes_) {
+        throw std::invalid_argument("MembraneBlock::addInternalForces: x and f_int need " +
+                                    std::to_string(block.num_nodes_) + " nodes");
+    }
+    return quadPassScalar<true>(block.quads_, block.kernel_, x.data(), f_int.data());
+}
+
+double membraneScalarStrainEnergy(const MembraneBlock& block, const std::vector<Eigen::Vector3d>& x) {
+    if (x.size() != block.num_nodes_) {
+        throw std::invalid_argument("MembraneBlock::strainEnergy: x needs " + std::to_string(block.num_nodes_) +
+                                    " nodes");
+    }
+    return quadPassScalar<false>(block.quads_, block.kernel_, x.data(), nullptr);
+}
+
+}  // namespace detail
 
 }  // namespace catapult::fe

@@ -23,8 +23,11 @@
 /// its out-of-plane (wrinkling) modes are zero-energy by nature, so any
 /// hourglass control would have to be tuned against physical ones. 2×2 gives a
 /// rank-sufficient in-plane stiffness with no tuning parameter, an energy whose
-/// exact gradient is the force, and costs four 3×2 products per element, small
-/// beside the hexahedra the membrane sits on.
+/// exact gradient is the force, and costs little: the Gauss sum is folded into
+/// one 6×6 matrix per element at construction (detail::MembraneKernelData), and
+/// the kernels run 8 elements at once in AVX-512 vectors, 7.5 ns per element
+/// for the forces and energy (membrane.cpp), small beside the hexahedra the
+/// membrane sits on.
 ///
 /// Lumped mass: row sum of the consistent mass, m_a = ρ·t·Σ_gp N_a·dA.
 /// Stable step (Eq. 5 for a membrane): Δt = L/c with the plane-stress wave
@@ -37,11 +40,59 @@
 /// small-strain speed, so keep that safety factor for stretched fabric.
 
 #include <array>
+#include <cstdint>
 #include <vector>
 
 #include <Eigen/Core>
 
 namespace catapult::fe {
+
+class MembraneBlock;
+
+namespace detail {
+
+// The force and energy kernels process kMembraneLanes consecutive quads at
+// once, one quad per lane of a GCC/Clang vector of doubles (one AVX-512
+// register; the same type as detail::Hex8Pack, see simd.h).
+constexpr int kMembraneLanes = 8;
+typedef double MembranePack __attribute__((vector_size(sizeof(double) * kMembraneLanes)));
+
+// What the kernels need of one quad's reference configuration. With
+// b₁ = Σ ξ_a·x_a, b₂ = Σ η_a·x_a, b₃ = Σ ξ_a·η_a·x_a (four times the bilinear
+// map's coefficients) the tangents at (ξ, η) are x_ξ = (b₁ + η·b₃)/4,
+// x_η = (b₂ + ξ·b₃)/4, so the strain at every Gauss point is linear in the six
+// δ_ij = b_i·b_j − B_i·B_j (B_i the reference b_i), and the element's 2×2
+// Gauss energy is a quadratic form in them, U = ¼·qᵀ·K·q with
+// q = (δ₁₁, δ₂₂, δ₃₃, 2δ₁₂, 2δ₁₃, 2δ₂₃) and K a symmetric 6×6 matrix that
+// holds the material, the thickness, the local frames and the Gauss areas
+// (membrane.cpp derives it). T is double for one quad, or MembranePack for a
+// group of kMembraneLanes consecutive quads (structure of arrays: each member
+// holds that quantity of the group's quad l in lane l).
+template <class T>
+struct MembraneKernelData {
+    T stiffness[21];  // K, upper triangle row by row: K₀₀ … K₀₅, K₁₁ … K₁₅, …, K₅₅
+    T ref_dot[6];     // B_i·B_j: 11, 22, 33, 12, 13, 23
+};
+
+// Where the nodes of a group of kMembraneLanes quads are, for the kernels'
+// gather and scatter (simd.h): offset[a][k] = byte offset in the node array,
+// 24·(node index), of local node a of the group's quad in lane
+// simd::kLoadLane[k].
+struct MembraneGroupNodes {
+    std::int64_t offset[4][kMembraneLanes];
+    bool guarded;  // a quad uses the node array's last node (the gather must not read past it)
+};
+
+/// For tests: MembraneBlock::addInternalForces evaluated quad by quad through
+/// the scalar instantiation of the kernel, with the node indices taken from
+/// the connectivity (the reference of the vectorised groups; same arithmetic,
+/// one lane). Same checks and exceptions.
+double membraneScalarInternalForces(const MembraneBlock& block, const std::vector<Eigen::Vector3d>& x,
+                                    std::vector<Eigen::Vector3d>& f_int);
+/// For tests: MembraneBlock::strainEnergy, quad by quad, as above.
+double membraneScalarStrainEnergy(const MembraneBlock& block, const std::vector<Eigen::Vector3d>& x);
+
+}  // namespace detail
 
 /// Isotropic St Venant–Kirchhoff membrane material and its thickness.
 struct MembraneMaterial {
@@ -52,8 +103,8 @@ struct MembraneMaterial {
 };
 
 /// A block of quadrilateral membrane elements sharing one material, stored
-/// as arrays (connectivity, per-element reference metric and stiffness at the
-/// Gauss points, areas per Gauss point).
+/// as arrays (connectivity, per-element reference metric and stiffness in
+/// groups of kMembraneLanes quads, areas per Gauss point).
 class MembraneBlock final {
 public:
     using Quad = std::array<int, 4>;
@@ -102,24 +153,9 @@ public:
                       Eigen::Vector3d& strain, Eigen::Vector3d& stress) const;
 
 private:
-    // What one element needs in addInternalForces, in one record so that an
-    // element's data is one contiguous read. With b₁ = Σ ξ_a·x_a,
-    // b₂ = Σ η_a·x_a, b₃ = Σ ξ_a·η_a·x_a (four times the bilinear map's
-    // coefficients) the tangents at a Gauss point are x_ξ = (b₁ + η·b₃)/4,
-    // x_η = (b₂ + ξ·b₃)/4, so the whole element's strain follows from the six
-    // dot products b_i·b_j minus their reference values, and the forces from
-    // a symmetric 3×3 combination of the b_i. The isotropic law, written in
-    // the convected (ξ, η) coordinates, does not need the local frame: per
-    // Gauss point (lanes of the arrays) it is the symmetric 3×3 matrix
-    // t·dA·Tᵀ·C·T, T mapping the convected strain to the local one, scaled
-    // by 1/512 to absorb the factors 4 of the b_i.
-    struct ElementKernel {
-        Eigen::Array4d k11, k22, k33, k12, k13, k23;
-        double ref_dot[6];  // B_i·B_j at the reference: 11, 22, 33, 12, 13, 23
-    };
-
-    template <bool kForces>
-    double evaluate(const Eigen::Vector3d* x, Eigen::Vector3d* f) const;
+    friend double detail::membraneScalarInternalForces(const MembraneBlock&, const std::vector<Eigen::Vector3d>&,
+                                                       std::vector<Eigen::Vector3d>&);
+    friend double detail::membraneScalarStrainEnergy(const MembraneBlock&, const std::vector<Eigen::Vector3d>&);
 
     std::vector<Quad> quads_;
     std::size_t num_nodes_ = 0;
@@ -128,7 +164,11 @@ private:
     double c12_ = 0;   // ν·E_Y/(1−ν²)
     double c33_ = 0;   // E_Y/(2(1+ν)) = G, on the tensor shear E₁₂ doubled: S₁₂ = 2G·E₁₂
     double wave_speed_ = 0;
-    std::vector<ElementKernel> kernel_;
+    // Entry b holds quads kMembraneLanes·b + l in lane l; the last entry's
+    // lanes past the end of the block repeat the last quad (computed, then
+    // left out of the energy and the forces).
+    std::vector<detail::MembraneKernelData<detail::MembranePack>> kernel_;
+    std::vector<detail::MembraneGroupNodes> group_nodes_;  // entry b for the quads of kernel_[b]
     // Per element and Gauss point (index 4e + g): J⁻¹ of the local frame
     // (for strainStress) and the Gauss weight times det J (m²).
     std::vector<Eigen::Matrix2d> J_inv_;

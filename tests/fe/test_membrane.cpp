@@ -1,7 +1,8 @@
 // Unit tests of the St Venant–Kirchhoff quadrilateral membrane
 // (subsystems/fe/membrane.h): rigid-motion invariance, homogeneous stretches
 // against the closed-form plane-stress law, force as the exact gradient of the
-// energy, a pressurised cylinder against p·r, masses and the stable step.
+// energy, a pressurised cylinder against p·r, masses and the stable step, and
+// the vectorised kernels against their scalar instantiation.
 // Expectations are computed here from the header's equations, never by
 // calling the implementation, except where a test checks one method against
 // another (as stated).
@@ -473,6 +474,110 @@ TEST(MembraneForces, DoNotDependOnTheQuadsNodeOrder) {
     for (const Eigen::Vector3d& fi : fa) f_max = std::max(f_max, fi.norm());
     for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((fa[i] - fb[i]).norm(), 1e-12 * f_max) << "node " << i;
     EXPECT_NEAR(Ua, Ub, 1e-12 * Ua);
+}
+
+// The vectorised kernels (groups of detail::kMembraneLanes quads, the last
+// group padded with copies of the last quad) against their scalar
+// instantiation, quad by quad (detail::membraneScalarInternalForces): a
+// randomly distorted, warped sheet of nx×ny quads, stretched, sheared and
+// perturbed; forces added into non-zero f. `reversed` numbers the nodes
+// backwards, so that the node array's last node (whose gather is guarded
+// against reading past the array) is in the first group instead of the last.
+void expectVectorisedMatchesScalar(int nx, int ny, bool reversed, unsigned seed) {
+    const std::string what = std::to_string(nx) + "x" + std::to_string(ny) + (reversed ? " reversed" : "");
+    Mesh m = sheet(0.05 * nx, 0.04 * ny, nx, ny, 0.3, seed);
+    std::mt19937 rng(seed + 100);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Eigen::Vector3d& p : m.X) p.z() = 0.01 * u(rng);
+    Quads quads = m.quads;
+    Nodes X = m.X;
+    if (reversed) {
+        const int N = static_cast<int>(X.size());
+        std::reverse(X.begin(), X.end());
+        for (std::array<int, 4>& q : quads)
+            for (int& a : q) a = N - 1 - a;
+    }
+    const MembraneBlock block(quads, X, fabric());
+    Eigen::Matrix3d A = someRotation() * Eigen::Vector3d(1.25, 0.9, 1.0).asDiagonal();
+    A(0, 1) += 0.2;
+    Nodes x = transformed(X, A, Eigen::Vector3d(3.0, -1.0, 0.5));
+    for (Eigen::Vector3d& p : x) p += 0.004 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    Nodes f0(x.size());
+    for (Eigen::Vector3d& fi : f0) fi = 1e3 * Eigen::Vector3d(u(rng), u(rng), u(rng));
+    Nodes f = f0, f_scalar = f0;
+    const double U = block.addInternalForces(x, f);
+    const double U_scalar = detail::membraneScalarInternalForces(block, x, f_scalar);
+    double f_max = 0.0;
+    for (std::size_t i = 0; i < x.size(); ++i) f_max = std::max(f_max, (f_scalar[i] - f0[i]).norm());
+    ASSERT_GT(f_max, 1e4) << what;  // a large deformation: forces far above the initial 1e3
+    ASSERT_GT(U_scalar, 0.0) << what;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        EXPECT_LT((f[i] - f_scalar[i]).norm(), 1e-12 * f_max) << what << ": node " << i;
+    }
+    EXPECT_NEAR(U, U_scalar, 1e-12 * U_scalar) << what;
+    EXPECT_NEAR(block.strainEnergy(x), U_scalar, 1e-12 * U_scalar) << what;
+    EXPECT_NEAR(detail::membraneScalarStrainEnergy(block, x), U_scalar, 1e-12 * U_scalar) << what;
+}
+
+TEST(MembraneVectorised, MatchesScalarKernelWithPaddedLastGroup) {
+    constexpr int kL = detail::kMembraneLanes;
+    static_assert((7 * 5) % kL != 0 && 7 * 5 > 2 * kL, "several groups, the last one padded");
+    static_assert(5 < kL, "a single, padded group");
+    expectVectorisedMatchesScalar(7, 5, false, 41);
+    expectVectorisedMatchesScalar(7, 5, true, 42);
+    expectVectorisedMatchesScalar(5, 1, false, 43);
+    expectVectorisedMatchesScalar(5, 1, true, 44);
+    expectVectorisedMatchesScalar(1, 1, false, 45);
+    expectVectorisedMatchesScalar(4, 2 * kL / 4, false, 46);  // whole groups only
+}
+
+TEST(MembraneVectorised, EveryQuadCountsOnceInTheLastGroup) {
+    // n quads, one per block of the same sheet, against the block of all n:
+    // the padded lanes of the last group must add neither energy nor force.
+    for (int n : {1, 5, detail::kMembraneLanes + 3}) {
+        const Mesh m = sheet(0.04 * n, 0.05, n, 1, 0.3, 50 + n);
+        const MembraneBlock block(m.quads, m.X, fabric());
+        const Nodes x = transformed(m.X, Eigen::Vector3d(1.1, 0.97, 1.0).asDiagonal(), Eigen::Vector3d::Zero());
+        Nodes f = zeros(x.size()), f_sum = zeros(x.size());
+        const double U = block.addInternalForces(x, f);
+        double U_sum = 0.0;
+        for (const std::array<int, 4>& q : m.quads) {
+            const MembraneBlock one({q}, m.X, fabric());
+            U_sum += one.addInternalForces(x, f_sum);
+        }
+        double f_max = 0.0;
+        for (const Eigen::Vector3d& fi : f_sum) f_max = std::max(f_max, fi.norm());
+        for (std::size_t i = 0; i < x.size(); ++i)
+            EXPECT_LT((f[i] - f_sum[i]).norm(), 1e-12 * f_max) << n << " quads: node " << i;
+        EXPECT_NEAR(U, U_sum, 1e-12 * U_sum) << n;
+    }
+}
+
+TEST(MembraneValidation, RejectsNodeArraysOfTheWrongSize) {
+    const Mesh m = sheet(0.2, 0.1, 2, 1, 0.0);
+    const MembraneBlock block(m.quads, m.X, fabric());
+    Nodes f = zeros(m.X.size()), shorter = zeros(m.X.size() - 1);
+    const std::string forces = "MembraneBlock::addInternalForces: x and f_int need 6 nodes";
+    const std::string energy = "MembraneBlock::strainEnergy: x needs 6 nodes";
+    for (auto call : {std::function<void()>([&] { block.addInternalForces(shorter, f); }),
+                      std::function<void()>([&] { block.addInternalForces(m.X, shorter); }),
+                      std::function<void()>([&] { detail::membraneScalarInternalForces(block, shorter, f); })}) {
+        try {
+            call();
+            ADD_FAILURE() << "no exception";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_EQ(std::string(e.what()), forces);
+        }
+    }
+    for (auto call : {std::function<void()>([&] { block.strainEnergy(shorter); }),
+                      std::function<void()>([&] { detail::membraneScalarStrainEnergy(block, shorter); })}) {
+        try {
+            call();
+            ADD_FAILURE() << "no exception";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_EQ(std::string(e.what()), energy);
+        }
+    }
 }
 
 void expectThrowsWith(const std::function<void()>& f, const std::string& needle) {
