@@ -99,6 +99,7 @@
 /// its centre (the one-point scheme's only sample) still looks healthy. Forces
 /// are meaningless once it is ≤ 0: the caller stops the run and names the element.
 
+#include "subsystems/fe/lanes.h"
 #include "subsystems/fe/mooney_rivlin.h"
 
 #include <Eigen/Core>
@@ -133,10 +134,9 @@ class Hex8Block;
 namespace detail {
 
 // The one-point kernels process kHex8Lanes consecutive elements at once, one
-// element per lane of a GCC/Clang vector of doubles. 8 lanes (one AVX-512
-// register), measured faster than 4 (see hex8.cpp).
-constexpr int kHex8Lanes = 8;
-typedef double Hex8Pack __attribute__((vector_size(sizeof(double) * kHex8Lanes)));
+// element per lane (lanes.h).
+constexpr int kHex8Lanes = kLanes;
+using Hex8Pack = Pack;
 
 // Everything the one-point kernels need that depends on the reference
 // configuration alone. T is double for one element, or Hex8Pack for a group

@@ -45,6 +45,8 @@
 
 #include <Eigen/Core>
 
+#include "subsystems/fe/lanes.h"
+
 namespace catapult::fe {
 
 class MembraneBlock;
@@ -52,10 +54,9 @@ class MembraneBlock;
 namespace detail {
 
 // The force and energy kernels process kMembraneLanes consecutive quads at
-// once, one quad per lane of a GCC/Clang vector of doubles (one AVX-512
-// register; the same type as detail::Hex8Pack, see simd.h).
-constexpr int kMembraneLanes = 8;
-typedef double MembranePack __attribute__((vector_size(sizeof(double) * kMembraneLanes)));
+// once, one quad per lane (lanes.h).
+constexpr int kMembraneLanes = kLanes;
+using MembranePack = Pack;
 
 // What the kernels need of one quad's reference configuration. With
 // b₁ = Σ ξ_a·x_a, b₂ = Σ η_a·x_a, b₃ = Σ ξ_a·η_a·x_a (four times the bilinear

@@ -12,11 +12,13 @@
 // one element, or Pack (kLanes = 8 doubles, one AVX-512 register, a GCC/Clang
 // vector extension) for kLanes consecutive elements in lockstep, element l of
 // the group in lane l; + − * / and comparisons act lane-wise and a double
-// operand is broadcast to all lanes. Pack is the same type as
-// detail::Hex8Pack and detail::MembranePack (identical vector types).
+// operand is broadcast to all lanes. Pack is detail::Pack (lanes.h), the
+// type of the kernels' packed reference data in hex8.h and membrane.h.
 // Shuffles use __builtin_shufflevector (GCC ≥ 12, Clang).
 
 #include <Eigen/Core>
+
+#include "subsystems/fe/lanes.h"
 
 #include <immintrin.h>
 
@@ -35,8 +37,8 @@
 
 namespace catapult::fe::simd {
 
-constexpr int kLanes = 8;
-typedef double Pack __attribute__((vector_size(sizeof(double) * kLanes)));
+constexpr int kLanes = detail::kLanes;
+using Pack = detail::Pack;
 typedef double Quad __attribute__((vector_size(4 * sizeof(double))));
 typedef double Pair __attribute__((vector_size(2 * sizeof(double))));
 
