@@ -31,6 +31,7 @@ catapult_test_suite(unit_tests unit
 )
 catapult_test_suite(fe_unit_tests unit
   fe/test_deck_contact.cpp
+  fe/test_elastoplastic.cpp
   fe/test_gas_cavity.cpp
   fe/test_hex8.cpp
   fe/test_membrane.cpp

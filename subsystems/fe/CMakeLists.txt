@@ -2,6 +2,7 @@
 # of nodes and elements, no Simbody.
 add_library(fe STATIC
   deck_contact.cpp
+  elastoplastic.cpp
   fe_tyre.cpp
   gas_cavity.cpp
   hex8.cpp

@@ -1,0 +1,105 @@
+#include "subsystems/fe/elastoplastic.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace catapult::fe {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+void require(bool ok, const char* attribute, double value, const char* allowed) {
+    if (ok) return;
+    std::ostringstream m;
+    m << "elastic-plastic material: " << attribute << " = " << value << " is not " << allowed;
+    throw std::invalid_argument(m.str());
+}
+
+// Principal values and axes of a symmetric tensor.
+void principal(const Matrix3d& A, Vector3d& values, Matrix3d& axes) {
+    Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
+    eig.computeDirect(A);
+    values = eig.eigenvalues();
+    axes = eig.eigenvectors();
+}
+
+Matrix3d fromPrincipal(const Vector3d& values, const Matrix3d& axes) {
+    return axes * values.asDiagonal() * axes.transpose();
+}
+
+}  // namespace
+
+ElastoPlastic::ElastoPlastic(const ElastoPlasticParams& p) : p_(p) {
+    require(p.youngs_modulus > 0, "E", p.youngs_modulus, "> 0");
+    require(p.poisson_ratio > -1 && p.poisson_ratio < 0.5, "nu", p.poisson_ratio, "in (-1, 0.5)");
+    require(p.yield > 0, "yield", p.yield, "> 0");
+    require(p.ultimate >= p.yield, "ultimate", p.ultimate, ">= the yield strength");
+    require(p.hardening >= 0, "hardening", p.hardening, ">= 0");
+    require(p.density > 0, "density", p.density, "> 0");
+    require(p.fracture_strain > 0 && p.fracture_strain <= 1, "fracture_strain", p.fracture_strain, "in (0, 1]");
+    G_ = p.youngs_modulus / (2 * (1 + p.poisson_ratio));
+    K_ = p.youngs_modulus / (3 * (1 - 2 * p.poisson_ratio));
+    lambda_ = K_ - 2.0 * G_ / 3.0;
+}
+
+double ElastoPlastic::dilatationalWaveSpeed() const { return std::sqrt((lambda_ + 2 * G_) / p_.density); }
+
+double ElastoPlastic::flowStress(double plastic_strain) const {
+    return std::min(p_.yield + p_.hardening * plastic_strain, p_.ultimate);
+}
+
+Matrix3d ElastoPlastic::kirchhoffStress(const Matrix3d& F, ElastoPlasticPoint& point) const {
+    const double J = F.determinant();
+    if (!(J > 0)) {
+        std::ostringstream m;
+        m << "elastic-plastic material: det F = " << J << " is not > 0";
+        throw std::domain_error(m.str());
+    }
+    // Trial: elastic over the step, be = F·Cp⁻¹·Fᵀ, its principal log strains.
+    const Matrix3d be_trial = F * point.Cp_inv * F.transpose();
+    Vector3d mu;
+    Matrix3d n;
+    principal(be_trial, mu, n);
+    Vector3d eps = 0.5 * mu.array().log().matrix();
+    const double tr = eps.sum();
+    const Vector3d dev = eps - Vector3d::Constant(tr / 3.0);
+    const double q_trial = std::sqrt(1.5) * 2.0 * G_ * dev.norm();  // √(3/2)·|2G·dev ε|
+    const double ep = point.plastic_strain;
+    if (q_trial > flowStress(ep)) {
+        // q_trial − 3G·Δγ = σ_f(ε̄p + Δγ): on the hardening line, else on the cap.
+        double dgamma = (q_trial - p_.yield - p_.hardening * ep) / (3.0 * G_ + p_.hardening);
+        if (p_.yield + p_.hardening * (ep + dgamma) > p_.ultimate) dgamma = (q_trial - p_.ultimate) / (3.0 * G_);
+        // Radial return of the deviatoric log strain: |dev ε| shrinks by 3G·Δγ/q_trial.
+        const double scale = 1.0 - 3.0 * G_ * dgamma / q_trial;
+        eps = Vector3d::Constant(tr / 3.0) + scale * dev;
+        point.plastic_strain = ep + dgamma;
+        const Vector3d stretch2 = (2.0 * eps).array().exp().matrix();
+        const Matrix3d be = fromPrincipal(stretch2, n);
+        const Matrix3d F_inv = F.inverse();
+        point.Cp_inv = F_inv * be * F_inv.transpose();
+    }
+    const Vector3d tau = Vector3d::Constant(lambda_ * eps.sum()) + 2.0 * G_ * eps;
+    return fromPrincipal(tau, n);
+}
+
+double ElastoPlastic::equivalentStrain(const Matrix3d& e, double nu) {
+    const double d01 = e(0, 0) - e(1, 1), d02 = e(0, 0) - e(2, 2), d12 = e(1, 1) - e(2, 2);
+    const double s01 = 0.5 * (e(0, 1) + e(1, 0)), s02 = 0.5 * (e(0, 2) + e(2, 0)), s12 = 0.5 * (e(1, 2) + e(2, 1));
+    const double sum = 0.5 * (d01 * d01 + d02 * d02 + d12 * d12) + 3.0 * (s01 * s01 + s02 * s02 + s12 * s12);
+    return std::sqrt(sum) / (1.0 + nu);
+}
+
+Matrix3d ElastoPlastic::logarithmicStrain(const Matrix3d& F) {
+    Vector3d mu;
+    Matrix3d n;
+    principal(F * F.transpose(), mu, n);
+    return fromPrincipal(0.5 * mu.array().log().matrix(), n);
+}
+
+}  // namespace catapult::fe
