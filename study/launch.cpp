@@ -295,11 +295,23 @@ struct FeWheel {
     int wheel = 0;
     fe::FeTyre tyre;
     fe::RigidMotion m0;
-    HeldTyreLoad held;  // its load at rest on the deck after placing
+    HeldTyreLoad held{};  // its load at rest on the deck after placing
     double off_deck_since = -1;  // since when no node has touched the deck, s (−1: on it)
     double spin_lag = std::numeric_limits<double>::quiet_NaN();  // FeTyre::spinLag at the last exchange, rad/s
     int image_of = -1;  // while its wheel moves as the mirror image of that one's: not integrated
+    std::string name{};  // "nose tyre 2", for the run's events
 };
+
+// What a gear holds for one wheel: the tyre's mean wrench over the step and
+// its contact with the deck.
+HeldTyreLoad heldLoad(const fe::Wrench& W, const fe::FeTyreStatus& status) {
+    HeldTyreLoad held;
+    held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
+    held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
+    held.deck_load = status.deck_load;
+    held.nodes_in_contact = status.nodes_in_contact;
+    return held;
+}
 
 // Whether two wheel motions are mirror images through the plane y = 0 of G,
 // to 1e-9 (m, m/s, rad/s and in the rotation matrix): far above the
@@ -310,10 +322,6 @@ bool mirrorImages(const fe::RigidMotion& a, const fe::RigidMotion& b) {
     constexpr double tol = 1e-9;
     return (m.p - b.p).norm() < tol && (m.v - b.v).norm() < tol && (m.w - b.w).norm() < tol &&
            (m.R - b.R).norm() < tol;
-}
-
-std::string wheelName(const ModelSpec& spec, const FeWheel& w) {
-    return fmt::format("{} tyre {}", spec.gears[w.gear].name, w.wheel + 1);
 }
 
 // In the air a tyre is carried rigidly by its wheel (FeTyre::freeze) once
@@ -346,7 +354,8 @@ std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, S
     std::vector<std::size_t> twin_of;  // per wheel: the first wheel like it
     for (std::size_t g = 0; g < spec.gears.size(); ++g) {
         for (int i = 0; i < spec.gears[g].wheels; ++i) {
-            FeWheel w{g, i, *cachedTyre(spec, g).tyre, wheelMotion(m, s, g, i), {}};
+            FeWheel w{g, i, *cachedTyre(spec, g).tyre, wheelMotion(m, s, g, i)};
+            w.name = fmt::format("{} tyre {}", spec.gears[g].name, i + 1);
             std::size_t twin = fe.size();
             for (std::size_t k = 0; k < fe.size() && twin == fe.size(); ++k) {
                 const FeWheel& o = fe[k];
@@ -368,17 +377,15 @@ std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, S
         w.tyre.moveRigidly(clear);
         w.tyre.pressTo(w.m0.p.z());
     });
+    std::vector<fe::Wrench> at_rest(fe.size());
     for (std::size_t k = 0; k < fe.size(); ++k) {
         FeWheel& w = fe[k];
         if (twin_of[k] != k) w.tyre = fe[twin_of[k]].tyre;
         w.tyre.moveRigidly(w.m0);
         w.tyre.updateStableStep();  // loaded, it is stiffer than in the air
         w.tyre.setTime(0.0);
-        const fe::Wrench W = w.tyre.advance(w.tyre.step(), w.m0, w.m0);
-        w.held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
-        w.held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
-        w.held.deck_load = w.tyre.status().deck_load;
-        w.held.nodes_in_contact = w.tyre.status().nodes_in_contact;
+        at_rest[k] = w.tyre.advance(w.tyre.step(), w.m0, w.m0);
+        w.held = heldLoad(at_rest[k], w.tyre.status());
     }
     // Mirror pairs: a wheel whose motion is the image of an earlier one's
     // with the same, mirror-symmetric tyre becomes that tyre's image.
@@ -392,13 +399,7 @@ std::vector<FeWheel> placeFeTyres(const ModelSpec& spec, const LaunchModel& m, S
                 continue;
             fe[j].tyre.mirrorFrom(fe[k].tyre);
             fe[j].image_of = static_cast<int>(k);
-            const fe::Wrench W = fe::FeTyre::mirrored(fe::Wrench{
-                Eigen::Vector3d(fe[k].held.force[0], fe[k].held.force[1], fe[k].held.force[2]),
-                Eigen::Vector3d(fe[k].held.moment[0], fe[k].held.moment[1], fe[k].held.moment[2])});
-            fe[j].held.force = Vec3(W.force.x(), W.force.y(), W.force.z());
-            fe[j].held.moment = Vec3(W.moment.x(), W.moment.y(), W.moment.z());
-            fe[j].held.deck_load = fe[k].held.deck_load;
-            fe[j].held.nodes_in_contact = fe[k].held.nodes_in_contact;
+            fe[j].held = heldLoad(fe::FeTyre::mirrored(at_rest[k]), fe[k].tyre.status());
             break;
         }
     }
@@ -533,7 +534,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
         if (w.image_of >= 0)
             setup_notes.push_back(fmt::format("{} is the mirror image of {} while their wheels' motions are images "
                                               "(integrated once)",
-                                              wheelName(spec, w), wheelName(spec, fe[w.image_of])));
+                                              w.name, fe[w.image_of].name));
     EventLog log;
     log.gear_liftoff.resize(spec.gears.size());
     for (const std::string& n : setup_notes) log.note(0.0, n);
@@ -739,23 +740,21 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                 w.tyre.mirrorFrom(fe[w.image_of].tyre);
                 log.note(adv.getTime(), fmt::format("{} integrated on its own: its wheel no longer moves as the mirror "
                                                     "image of {}'s",
-                                                    wheelName(spec, w), wheelName(spec, fe[w.image_of])));
+                                                    w.name, fe[w.image_of].name));
                 w.image_of = -1;
             }
             active.clear();
             for (std::size_t k = 0; k < fe.size(); ++k)
                 if (fe[k].image_of < 0) active.push_back(k);
-            auto work = [&](std::size_t from, std::size_t step) {
-                for (std::size_t a = from; a < active.size(); a += step) {
-                    const std::size_t k = active[a];
-                    fe::FeTyre& tyre = fe[k].tyre;
-                    if (tyre.carried()) {
-                        W[k] = tyre.carry(H, m1[k]);
-                        continue;
-                    }
-                    if (restep) tyre.updateStableStep();
-                    W[k] = tyre.advance(H, fe[k].m0, m1[k]);
+            auto work = [&](std::size_t a) {
+                const std::size_t k = active[a];
+                fe::FeTyre& tyre = fe[k].tyre;
+                if (tyre.carried()) {
+                    W[k] = tyre.carry(H, m1[k]);
+                    return;
                 }
+                if (restep) tyre.updateStableStep();
+                W[k] = tyre.advance(H, fe[k].m0, m1[k]);
             };
             // Carried tyres cost microseconds: a second thread only for two
             // or more integrated ones.
@@ -763,11 +762,9 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             for (std::size_t k : active) integrated += fe[k].tyre.carried() ? 0 : 1;
             try {
                 if (integrated < 2) {
-                    work(0, 1);
+                    for (std::size_t a = 0; a < active.size(); ++a) work(a);
                 } else {
-                    std::future<void> other = std::async(std::launch::async, work, 1, 2);
-                    work(0, 2);
-                    other.get();
+                    onTwoCores(active.size(), work);
                 }
             } catch (const RunError&) {
                 throw;
@@ -779,11 +776,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                 const int image_of = fe[k].image_of;
                 if (image_of >= 0) W[k] = fe::FeTyre::mirrored(W[image_of]);
                 const fe::FeTyre& source = (image_of >= 0 ? fe[image_of] : fe[k]).tyre;
-                HeldTyreLoad held;
-                held.force = Vec3(W[k].force.x(), W[k].force.y(), W[k].force.z());
-                held.moment = Vec3(W[k].moment.x(), W[k].moment.y(), W[k].moment.z());
-                held.deck_load = source.status().deck_load;
-                held.nodes_in_contact = source.status().nodes_in_contact;
+                const HeldTyreLoad held = heldLoad(W[k], source.status());
                 contact[fe[k].gear] += held.nodes_in_contact;
                 m.gears[fe[k].gear]->setHeldLoad(adv, fe[k].wheel, held);
                 fe[k].m0 = m1[k];
@@ -792,11 +785,11 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             const double t_end_step = adv.getTime() + H;
             for (FeWheel& w : fe) {
                 if (w.image_of >= 0) continue;  // its partner's state is its own
-                const std::string name = wheelName(spec, w);
+                const std::string& name = w.name;
                 auto noteImages = [&](const std::string& what) {
                     for (const FeWheel& o : fe)
                         if (o.image_of == &w - fe.data())
-                            log.note(t_end_step, fmt::format("{} {} (the mirror image of {})", wheelName(spec, o), what, name));
+                            log.note(t_end_step, fmt::format("{} {} (the mirror image of {})", o.name, what, name));
                 };
                 if (w.tyre.carried()) {
                     if (w.tyre.deckClearance() < kThawClearance) {

@@ -162,7 +162,9 @@ TEST_F(CarriedTyre, AcceleratedItLoadsTheWheelWithItsWeightAndInertia) {
         w = t.carry(H, m);
     }
     // The lumped masses sum to the mass exactly; the moment is round-off
-    // about the axisymmetric tyre's centre.
+    // about the axisymmetric tyre's centre. Bounds: 1e-9 of the force (the
+    // momentum difference over H of ~2500 nodal sums, measured 4e-14),
+    // and of the force times 0.3 m, the tyre's radius, for the moment.
     const Eigen::Vector3d expected = -m_ * (a + Eigen::Vector3d(0, 0, 9.81));
     EXPECT_LT((w.force - expected).norm(), 1e-9 * expected.norm()) << w.force.transpose();
     EXPECT_LT(w.moment.norm(), 1e-9 * expected.norm() * 0.3) << w.moment.transpose();
@@ -193,14 +195,18 @@ TEST_F(CarriedTyre, SpinningItKeepsItsSpinAndTurningItsAxleNeedsTheGyroscopicMom
         w = t.carry(H, m);
     }
     // The rim's moment on the tyre is dL/dt = Ω × L, L = I·ω·axle; the
-    // tyre's on the wheel is its negative.
+    // tyre's on the wheel is its negative. 1 %: the expectation takes the
+    // final spin, the carried step its mean over the last step (0.1 % apart;
+    // measured 0.08 %), and the axle's turn is a finite rotation per step.
     const Eigen::Vector3d axle = m.R.col(2);
     const Eigen::Vector3d gyro = -Eigen::Vector3d(0, 0, q).cross(t.freeSpinInertia() * spin * axle);
     ASSERT_GT(t.freeSpinInertia() * spin_rate, 0.5 * gyro.norm()) << "the spin's inertia would show";
     EXPECT_NEAR(w.moment.dot(axle), 0.0, 1e-9 * gyro.norm()) << "the spin is the rim's";
     EXPECT_LT((w.moment - gyro).norm(), 0.01 * gyro.norm()) << w.moment.transpose() << " vs " << gyro.transpose();
     // Its weight, and no net force from the spin (the shape is axisymmetric
-    // to round-off).
+    // to round-off: at 250 rad/s the centripetal loads are 3000 times the
+    // weight, so 1e-6 of the weight is 3e-10 of what cancels; measured 5e-11
+    // of the weight).
     EXPECT_LT((w.force - Eigen::Vector3d(0, 0, -m_ * 9.81)).norm(), 1e-6 * m_ * 9.81) << w.force.transpose();
 }
 
@@ -265,6 +271,8 @@ TEST_F(InflatedTyre, MirroredAndDrivenByTheMirroredMotionItLoadsItsWheelWithTheM
         wb = b.advance(H, FeTyre::mirrored(m), FeTyre::mirrored(m1));
         m = m1;
     }
+    // 1e-8: the image sums its nodal forces in another order; 30 explicit
+    // steps of a loaded, sliding tyre spread that round-off (measured 1e-13).
     const Wrench image = FeTyre::mirrored(wa);
     EXPECT_GT(std::abs(wa.force.y()), 100.0) << "the side slip loads the tyre sideways";
     EXPECT_LT((wb.force - image.force).norm(), 1e-8 * wa.force.norm()) << wb.force.transpose() << " vs "
