@@ -3,7 +3,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -39,19 +41,50 @@ ElastoPlastic::ElastoPlastic(const ElastoPlasticParams& p) : p_(p) {
     require(p.youngs_modulus > 0, "E", p.youngs_modulus, "> 0");
     require(p.poisson_ratio > -1 && p.poisson_ratio < 0.5, "nu", p.poisson_ratio, "in (-1, 0.5)");
     require(p.yield > 0, "yield", p.yield, "> 0");
-    require(p.ultimate >= p.yield, "ultimate", p.ultimate, ">= the yield strength");
-    require(p.hardening >= 0, "hardening", p.hardening, ">= 0");
+    require(p.ultimate > p.yield, "ultimate", p.ultimate, "> the yield strength");
+    require(p.uniform_strain > 0 && p.uniform_strain < 1, "uniform_strain", p.uniform_strain, "in (0, 1)");
     require(p.density > 0, "density", p.density, "> 0");
     require(p.fracture_strain > 0 && p.fracture_strain <= 1, "fracture_strain", p.fracture_strain, "in (0, 1]");
+    require(p.damage_onset >= 0, "damage_onset", p.damage_onset, ">= 0");
+    require(p.damage_at_fracture >= 0 && p.damage_at_fracture < 1, "damage_at_fracture", p.damage_at_fracture,
+            "in [0, 1)");
     G_ = p.youngs_modulus / (2 * (1 + p.poisson_ratio));
-    K_ = p.youngs_modulus / (3 * (1 - 2 * p.poisson_ratio));
-    lambda_ = K_ - 2.0 * G_ / 3.0;
+    bulk_ = p.youngs_modulus / (3 * (1 - 2 * p.poisson_ratio));
+    lambda_ = bulk_ - 2.0 * G_ / 3.0;
+    // Ludwik's curve through the tensile test's largest load (header).
+    const double E = p.youngs_modulus, eu = p.uniform_strain;
+    double s_u = p.ultimate * std::exp(eu);
+    for (int i = 0; i < 50; ++i) s_u = p.ultimate * std::exp(eu + s_u / E);
+    const double slope = s_u / (1.0 - s_u / E);
+    const double rise = s_u - p.yield;
+    n_ = slope * eu / rise;
+    K_ = rise / std::pow(eu, n_);
+    if (!(n_ > 0 && n_ <= 1)) {
+        std::ostringstream m;
+        m << "elastic-plastic material: uniform_strain = " << eu << " with yield = " << p.yield
+          << " Pa and ultimate = " << p.ultimate << " Pa needs a hardening exponent n = " << n_
+          << ", not in (0, 1] (the load would not peak at the uniform strain): shorten uniform_strain or "
+             "widen the gap between yield and ultimate";
+        throw std::invalid_argument(m.str());
+    }
 }
 
 double ElastoPlastic::dilatationalWaveSpeed() const { return std::sqrt((lambda_ + 2 * G_) / p_.density); }
 
 double ElastoPlastic::flowStress(double plastic_strain) const {
-    return std::min(p_.yield + p_.hardening * plastic_strain, p_.ultimate);
+    return p_.yield + K_ * std::pow(std::max(plastic_strain, 0.0), n_);
+}
+
+double ElastoPlastic::hardeningSlope(double plastic_strain) const {
+    if (plastic_strain <= 0) return n_ < 1 ? std::numeric_limits<double>::infinity() : K_;
+    return n_ * K_ * std::pow(plastic_strain, n_ - 1);
+}
+
+double ElastoPlastic::damage(double eq) const {
+    const double onset = p_.damage_onset, m = p_.fracture_strain;
+    if (eq <= onset || onset >= m) return 0.0;
+    if (eq >= m) return p_.damage_at_fracture;
+    return p_.damage_at_fracture * (eq - onset) / (m - onset);
 }
 
 Matrix3d ElastoPlastic::kirchhoffStress(const Matrix3d& F, ElastoPlasticPoint& point) const {
@@ -72,9 +105,19 @@ Matrix3d ElastoPlastic::kirchhoffStress(const Matrix3d& F, ElastoPlasticPoint& p
     const double q_trial = std::sqrt(1.5) * 2.0 * G_ * dev.norm();  // √(3/2)·|2G·dev ε|
     const double ep = point.plastic_strain;
     if (q_trial > flowStress(ep)) {
-        // q_trial − 3G·Δγ = σ_f(ε̄p + Δγ): on the hardening line, else on the cap.
-        double dgamma = (q_trial - p_.yield - p_.hardening * ep) / (3.0 * G_ + p_.hardening);
-        if (p_.yield + p_.hardening * (ep + dgamma) > p_.ultimate) dgamma = (q_trial - p_.ultimate) / (3.0 * G_);
+        // g(Δγ) = q_trial − 3G·Δγ − σ_f(ε̄p + Δγ): g(0) > 0, g(hi) ≤ 0, convex
+        // and decreasing; Newton kept inside the bracket, bisection when it
+        // leaves it (σ_f' is infinite at ε̄p = 0).
+        double lo = 0.0, hi = (q_trial - flowStress(ep)) / (3.0 * G_);
+        double dgamma = hi;
+        for (int it = 0; it < 100; ++it) {
+            const double g = q_trial - 3.0 * G_ * dgamma - flowStress(ep + dgamma);
+            if (std::abs(g) <= 1e-13 * q_trial) break;
+            (g > 0 ? lo : hi) = dgamma;
+            const double next = dgamma + g / (3.0 * G_ + hardeningSlope(ep + dgamma));
+            dgamma = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
+            if (hi - lo <= 1e-16 * (1.0 + ep)) break;
+        }
         // Radial return of the deviatoric log strain: |dev ε| shrinks by 3G·Δγ/q_trial.
         const double scale = 1.0 - 3.0 * G_ * dgamma / q_trial;
         eps = Vector3d::Constant(tr / 3.0) + scale * dev;

@@ -1,6 +1,7 @@
 // The elastic-plastic metal of the release element against closed forms:
 // Eq. 26 on hand-computed strain states, uniaxial tension (elastic slope,
-// yield, the hardening line and its cap, elastic unloading), a stress-free
+// yield, the hardening curve, elastic unloading), the tensile test the curve
+// is fitted to, the damage law, a stress-free
 // reference and objectivity, and its bad input.
 #include <cmath>
 #include <stdexcept>
@@ -54,8 +55,8 @@ double uniaxial(const ElastoPlastic& m, ElastoPlasticPoint& point, double s, dou
     return m.kirchhoffStress(Eigen::Vector3d(s, b, b).asDiagonal(), point)(0, 0);
 }
 
-TEST(ElastoPlastic, UniaxialTensionFollowsTheElasticLineTheHardeningLineItsCapAndUnloadsElastically) {
-    const ElastoPlasticParams p;  // the default steel: 205 GPa, σ_y 450, σ_u 585 MPa, H 450 MPa
+TEST(ElastoPlastic, UniaxialTensionFollowsTheElasticLineTheHardeningCurveAndUnloadsElastically) {
+    const ElastoPlasticParams p;  // the default steel: 205 GPa, σ_y 450, σ_u 585 MPa, ε_u 0.12
     const ElastoPlastic m(p);
     ElastoPlasticPoint point;
     double lateral = 1.0;
@@ -65,9 +66,8 @@ TEST(ElastoPlastic, UniaxialTensionFollowsTheElasticLineTheHardeningLineItsCapAn
     EXPECT_EQ(point.plastic_strain, 0.0);
     // Loading in small increments to 40 % log strain: past yield the stress
     // is the flow stress of the accumulated plastic strain, which is the log
-    // strain less the elastic part τ/E; the cap is reached at ε̄p = 0.3.
+    // strain less the elastic part τ/E.
     double eps = 0.0, tau = 0.0;
-    bool capped = false;
     for (int i = 1; i <= 400; ++i) {
         eps = 0.001 * i;
         tau = uniaxial(m, point, std::exp(eps), lateral);
@@ -77,10 +77,10 @@ TEST(ElastoPlastic, UniaxialTensionFollowsTheElasticLineTheHardeningLineItsCapAn
         } else {
             EXPECT_LE(tau, p.yield * (1 + 1e-9));
         }
-        capped = capped || tau >= p.ultimate * (1 - 1e-9);
     }
-    EXPECT_NEAR(tau, p.ultimate, 1e-6 * p.ultimate);
-    EXPECT_TRUE(capped);
+    // The curve is Ludwik's σ_y + K·ε̄p^n by its own closed form.
+    const double ep_end = point.plastic_strain;
+    EXPECT_NEAR(tau, p.yield + m.hardeningCoefficient() * std::pow(ep_end, m.hardeningExponent()), 1e-6 * p.yield);
     // Yield at σ_y: the first plastic increment starts at ε = σ_y/E.
     ElastoPlasticPoint fresh;
     double lat = 1.0;
@@ -89,10 +89,48 @@ TEST(ElastoPlastic, UniaxialTensionFollowsTheElasticLineTheHardeningLineItsCapAn
     uniaxial(m, fresh, std::exp(1.001 * p.yield / p.youngs_modulus), lat);
     EXPECT_GT(fresh.plastic_strain, 0.0);
     // Unloading: elastic with slope E, the plastic strain kept.
-    const double ep = point.plastic_strain;
     const double back = uniaxial(m, point, std::exp(eps - 0.001), lateral);
     EXPECT_NEAR(tau - back, p.youngs_modulus * 0.001, 1e-6 * p.youngs_modulus * 0.001);
-    EXPECT_EQ(point.plastic_strain, ep);
+    EXPECT_EQ(point.plastic_strain, ep_end);
+}
+
+// The fitted curve meets the tensile test it was fitted to: the engineering
+// stress F/A₀ = τ·exp(−ε) of uniaxial tension peaks at σ_u, at the uniform
+// strain, found here by scanning the material's own uniaxial response.
+TEST(ElastoPlastic, TensileTestPeaksAtTheUltimateStrengthAtTheUniformStrain) {
+    for (const double eu : {0.05, 0.12, 0.20}) {
+        ElastoPlasticParams p;
+        p.uniform_strain = eu;
+        const ElastoPlastic m(p);
+        ElastoPlasticPoint point;
+        double lateral = 1.0, best = 0.0, ep_best = 0.0;
+        for (int i = 1; i <= 4000; ++i) {
+            const double eps = 1e-4 * i;
+            const double tau = uniaxial(m, point, std::exp(eps), lateral);
+            const double engineering = tau * std::exp(-eps);
+            if (engineering > best) {
+                best = engineering;
+                ep_best = point.plastic_strain;
+            }
+        }
+        EXPECT_NEAR(best, p.ultimate, 1e-6 * p.ultimate) << "uniform strain " << eu;
+        EXPECT_NEAR(ep_best, eu, 2e-4) << "uniform strain " << eu;  // the scan's resolution is 1e-4
+        EXPECT_GT(m.hardeningExponent(), 0.0);
+        EXPECT_LE(m.hardeningExponent(), 1.0);
+    }
+}
+
+TEST(ElastoPlastic, DamageRisesLinearlyFromItsOnsetToItsValueAtFracture) {
+    ElastoPlasticParams p;  // onset 0.20, D_m 0.20 at ε_m 0.30
+    const ElastoPlastic m(p);
+    EXPECT_EQ(m.damage(0.0), 0.0);
+    EXPECT_EQ(m.damage(0.20), 0.0);
+    EXPECT_NEAR(m.damage(0.25), 0.10, 1e-15);
+    EXPECT_NEAR(m.damage(0.30), 0.20, 1e-15);
+    EXPECT_NEAR(m.damage(0.50), 0.20, 1e-15);
+    p.damage_onset = 0.35;  // past fracture: no damage before it
+    EXPECT_EQ(ElastoPlastic(p).damage(0.34), 0.0);
+    EXPECT_EQ(ElastoPlastic(p).damage(0.40), 0.0);
 }
 
 TEST(ElastoPlastic, StressFreeAtTheReferenceAndObjective) {
@@ -122,6 +160,17 @@ TEST(ElastoPlastic, BadParametersNameTheAttribute) {
     ElastoPlasticParams p;
     p.ultimate = 400e6;  // below the 450 MPa yield
     expectBad(p, "ultimate");
+    p = {};
+    p.uniform_strain = 0.0;
+    expectBad(p, "uniform_strain");
+    p.uniform_strain = 0.6;  // 450/585 MPa cannot harden that long with one peak: n > 1
+    expectBad(p, "uniform_strain");
+    p = {};
+    p.damage_at_fracture = 1.0;
+    expectBad(p, "damage_at_fracture");
+    p = {};
+    p.damage_onset = -0.1;
+    expectBad(p, "damage_onset");
     p = {};
     p.fracture_strain = 0.0;
     expectBad(p, "fracture_strain");
