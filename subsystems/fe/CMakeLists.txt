@@ -3,10 +3,13 @@
 add_library(fe STATIC
   deck_contact.cpp
   elastoplastic.cpp
+  fe_pin.cpp
   fe_tyre.cpp
   gas_cavity.cpp
   hex8.cpp
   membrane.cpp
+  pin_mesh.cpp
+  plastic_hex8.cpp
   mooney_rivlin.cpp
   tyre_mesh.cpp
   vtk_writer.cpp

@@ -35,6 +35,31 @@ Matrix3d fromPrincipal(const Vector3d& values, const Matrix3d& axes) {
     return axes * values.asDiagonal() * axes.transpose();
 }
 
+// The values of a tensor on known principal axes.
+Vector3d eigenvaluesOf(const Matrix3d& A, const Matrix3d& axes) {
+    return (axes.transpose() * A * axes).diagonal();
+}
+
+// Below this |be − 1| (Frobenius) the series: their truncation, |A|⁷/7 and
+// |2ε|⁶/720, stays under 2e-13.
+constexpr double kSeriesLimit = 0.02;
+
+// ln(1 + A) = A − A²/2 + A³/3 − … to A⁶ (Horner).
+Matrix3d logOfOnePlus(const Matrix3d& A) {
+    const Matrix3d I = Matrix3d::Identity();
+    Matrix3d r = I / 6.0;
+    for (int k = 5; k >= 1; --k) r = I / double(k) - A * r;
+    return A * r;
+}
+
+// exp(B) = 1 + B + B²/2 + … to B⁵ (Horner).
+Matrix3d expOf(const Matrix3d& B) {
+    const Matrix3d I = Matrix3d::Identity();
+    Matrix3d r = I;
+    for (int k = 5; k >= 1; --k) r = I + B * r / double(k);
+    return r;
+}
+
 }  // namespace
 
 ElastoPlastic::ElastoPlastic(const ElastoPlasticParams& p) : p_(p) {
@@ -94,41 +119,56 @@ Matrix3d ElastoPlastic::kirchhoffStress(const Matrix3d& F, ElastoPlasticPoint& p
         m << "elastic-plastic material: det F = " << J << " is not > 0";
         throw std::domain_error(m.str());
     }
-    // Trial: elastic over the step, be = F·Cp⁻¹·Fᵀ, its principal log strains.
+    // Trial: elastic over the step, be = F·Cp⁻¹·Fᵀ, its log strain ½·ln be.
     const Matrix3d be_trial = F * point.Cp_inv * F.transpose();
+    const Matrix3d A = be_trial - Matrix3d::Identity();
+    // A metal's elastic stretches stay within a fraction of a percent of 1:
+    // there ln and exp are their series (tensor form, no eigenvectors; the
+    // radial return is a scaling of the deviator, which the series commute
+    // with), else the principal axes.
+    Matrix3d eps, n;
     Vector3d mu;
-    Matrix3d n;
-    principal(be_trial, mu, n);
-    Vector3d eps = 0.5 * mu.array().log().matrix();
-    const double tr = eps.sum();
-    const Vector3d dev = eps - Vector3d::Constant(tr / 3.0);
+    const bool series = A.norm() < kSeriesLimit;
+    if (series) {
+        eps = 0.5 * logOfOnePlus(A);
+    } else {
+        principal(be_trial, mu, n);
+        eps = fromPrincipal(0.5 * mu.array().log().matrix(), n);
+    }
+    const double tr = eps.trace();
+    const Matrix3d dev = eps - (tr / 3.0) * Matrix3d::Identity();
     const double q_trial = std::sqrt(1.5) * 2.0 * G_ * dev.norm();  // √(3/2)·|2G·dev ε|
     const double ep = point.plastic_strain;
-    if (q_trial > flowStress(ep)) {
+    const double f_ep = flowStress(ep);
+    if (q_trial > f_ep) {
         // g(Δγ) = q_trial − 3G·Δγ − σ_f(ε̄p + Δγ): g(0) > 0, g(hi) ≤ 0, convex
-        // and decreasing; Newton kept inside the bracket, bisection when it
-        // leaves it (σ_f' is infinite at ε̄p = 0).
-        double lo = 0.0, hi = (q_trial - flowStress(ep)) / (3.0 * G_);
-        double dgamma = hi;
+        // and decreasing, so Newton from the left stays left of the root and
+        // converges monotonically; kept inside the bracket, bisection when it
+        // leaves it. The first step is Newton's from Δγ = 0 (σ_f' is
+        // infinite at ε̄p = 0: then from hi). One pow per iteration:
+        // σ_f' = n·(σ_f − σ_y)/ε̄p.
+        double lo = 0.0, hi = (q_trial - f_ep) / (3.0 * G_);
+        double dgamma = ep > 0 ? (q_trial - f_ep) / (3.0 * G_ + n_ * (f_ep - p_.yield) / ep) : hi;
         for (int it = 0; it < 100; ++it) {
-            const double g = q_trial - 3.0 * G_ * dgamma - flowStress(ep + dgamma);
+            const double x = ep + dgamma;
+            const double f = flowStress(x);
+            const double g = q_trial - 3.0 * G_ * dgamma - f;
             if (std::abs(g) <= 1e-13 * q_trial) break;
             (g > 0 ? lo : hi) = dgamma;
-            const double next = dgamma + g / (3.0 * G_ + hardeningSlope(ep + dgamma));
+            const double slope = x > 0 ? n_ * (f - p_.yield) / x : std::numeric_limits<double>::infinity();
+            const double next = dgamma + g / (3.0 * G_ + slope);
             dgamma = (next > lo && next < hi) ? next : 0.5 * (lo + hi);
             if (hi - lo <= 1e-16 * (1.0 + ep)) break;
         }
         // Radial return of the deviatoric log strain: |dev ε| shrinks by 3G·Δγ/q_trial.
         const double scale = 1.0 - 3.0 * G_ * dgamma / q_trial;
-        eps = Vector3d::Constant(tr / 3.0) + scale * dev;
+        eps = (tr / 3.0) * Matrix3d::Identity() + scale * dev;
         point.plastic_strain = ep + dgamma;
-        const Vector3d stretch2 = (2.0 * eps).array().exp().matrix();
-        const Matrix3d be = fromPrincipal(stretch2, n);
+        const Matrix3d be = series ? expOf(2.0 * eps) : fromPrincipal((2.0 * eigenvaluesOf(eps, n)).array().exp().matrix(), n);
         const Matrix3d F_inv = F.inverse();
         point.Cp_inv = F_inv * be * F_inv.transpose();
     }
-    const Vector3d tau = Vector3d::Constant(lambda_ * eps.sum()) + 2.0 * G_ * eps;
-    return fromPrincipal(tau, n);
+    return lambda_ * tr * Matrix3d::Identity() + 2.0 * G_ * eps;
 }
 
 double ElastoPlastic::equivalentStrain(const Matrix3d& e, double nu) {
@@ -136,6 +176,14 @@ double ElastoPlastic::equivalentStrain(const Matrix3d& e, double nu) {
     const double s01 = 0.5 * (e(0, 1) + e(1, 0)), s02 = 0.5 * (e(0, 2) + e(2, 0)), s12 = 0.5 * (e(1, 2) + e(2, 1));
     const double sum = 0.5 * (d01 * d01 + d02 * d02 + d12 * d12) + 3.0 * (s01 * s01 + s02 * s02 + s12 * s12);
     return std::sqrt(sum) / (1.0 + nu);
+}
+
+double ElastoPlastic::equivalentLogStrain(const Matrix3d& F, double nu) {
+    Eigen::SelfAdjointEigenSolver<Matrix3d> eig;
+    eig.computeDirect(F * F.transpose(), Eigen::EigenvaluesOnly);
+    const Vector3d e = 0.5 * eig.eigenvalues().array().log().matrix();
+    const double d01 = e(0) - e(1), d02 = e(0) - e(2), d12 = e(1) - e(2);
+    return std::sqrt(0.5 * (d01 * d01 + d02 * d02 + d12 * d12)) / (1.0 + nu);
 }
 
 Matrix3d ElastoPlastic::logarithmicStrain(const Matrix3d& F) {

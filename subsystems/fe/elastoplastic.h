@@ -105,6 +105,11 @@ public:
     static double equivalentStrain(const Eigen::Matrix3d& strain, double nu);
     /// The total logarithmic strain ½·ln(F·Fᵀ) (spatial Hencky strain).
     static Eigen::Matrix3d logarithmicStrain(const Eigen::Matrix3d& F);
+    /// Eq. 26 of the total logarithmic strain of F: an invariant, so from the
+    /// principal stretches alone, √(½Σᵢ<ⱼ(εᵢ − εⱼ)²)/(1 + ν) with εᵢ = ½·ln μᵢ,
+    /// μᵢ the eigenvalues of F·Fᵀ (no eigenvectors: half the work of
+    /// equivalentStrain(logarithmicStrain(F), ν)).
+    static double equivalentLogStrain(const Eigen::Matrix3d& F, double nu);
 
 private:
     ElastoPlasticParams p_;

@@ -55,8 +55,16 @@ double uniaxial(const ElastoPlastic& m, ElastoPlasticPoint& point, double s, dou
     return m.kirchhoffStress(Eigen::Vector3d(s, b, b).asDiagonal(), point)(0, 0);
 }
 
-TEST(ElastoPlastic, UniaxialTensionFollowsTheElasticLineTheHardeningCurveAndUnloadsElastically) {
-    const ElastoPlasticParams p;  // the default steel: 205 GPa, σ_y 450, σ_u 585 MPa, ε_u 0.12
+// For the default steel (205 GPa, σ_y 450, σ_u 585 MPa, ε_u 0.12) the
+// elastic stretches stay where ln and exp are their series; a 20 GPa metal's
+// (2.25 % elastic strain at yield) leave that range on the way to yield, so
+// the principal-axes path is checked by the same closed forms.
+class UniaxialTension : public ::testing::TestWithParam<double> {};
+INSTANTIATE_TEST_SUITE_P(SeriesAndPrincipalAxes, UniaxialTension, ::testing::Values(205e9, 20e9));
+
+TEST_P(UniaxialTension, FollowsTheElasticLineTheHardeningCurveAndUnloadsElastically) {
+    ElastoPlasticParams p;
+    p.youngs_modulus = GetParam();
     const ElastoPlastic m(p);
     ElastoPlasticPoint point;
     double lateral = 1.0;
@@ -131,6 +139,17 @@ TEST(ElastoPlastic, DamageRisesLinearlyFromItsOnsetToItsValueAtFracture) {
     p.damage_onset = 0.35;  // past fracture: no damage before it
     EXPECT_EQ(ElastoPlastic(p).damage(0.34), 0.0);
     EXPECT_EQ(ElastoPlastic(p).damage(0.40), 0.0);
+}
+
+// The eigenvalue-only form of Eq. 26 on log strain is the tensor form.
+TEST(EquivalentStrain, FromThePrincipalStretchesIsTheTensorForm) {
+    Matrix3d F;
+    F << 1.21, 0.07, -0.03, 0.02, 0.93, 0.05, -0.04, 0.01, 0.97;
+    const Matrix3d R = Eigen::AngleAxisd(0.4, Eigen::Vector3d(1, -2, 1).normalized()).toRotationMatrix();
+    for (const Matrix3d& f : {Matrix3d(Matrix3d::Identity()), F, Matrix3d(R * F), Matrix3d(F * R)}) {
+        const double tensor = ElastoPlastic::equivalentStrain(ElastoPlastic::logarithmicStrain(f), 0.29);
+        EXPECT_NEAR(ElastoPlastic::equivalentLogStrain(f, 0.29), tensor, 1e-12);
+    }
 }
 
 TEST(ElastoPlastic, StressFreeAtTheReferenceAndObjective) {
