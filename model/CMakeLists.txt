@@ -2,6 +2,7 @@ add_library(model STATIC
   builder.cpp
   describe.cpp
   editor.cpp
+  fe_pin.cpp
   fe_tyres.cpp
   hookup.cpp
   reader.cpp

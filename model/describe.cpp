@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -21,18 +22,6 @@ std::string v(std::string_view element, std::string_view attribute, double si) {
 // "name value unit" for a row of the description.
 std::string kv(std::string_view element, std::string_view attribute, double si) {
     return std::string(attribute) + " " + v(element, attribute, si);
-}
-
-// Axial force at which the lumped release element breaks on monotonic
-// loading, as an estimate for the description: with linear hardening
-// σ = σ_y + H·ε_p and ε = σ/E + ε_p, the stress at ε_m is
-// σ = (σ_y + H·ε_m)/(1 + H/E), capped at σ_u (elastic if ε_m·E < σ_y);
-// F = σ·A_n.
-double fractureLoad(const ReleaseElementParams& r) {
-    const double elastic = r.E * r.fracture_strain;
-    const double plastic = (r.yield + r.hardening * r.fracture_strain) / (1.0 + r.hardening / r.E);
-    const double sigma = elastic <= r.yield ? elastic : std::min(plastic, r.ultimate);
-    return sigma * r.neck_area;
 }
 
 void line(std::string& out, std::string_view head, const std::string& text) {
@@ -110,10 +99,33 @@ std::string describeModel(const ModelSpec& m) {
                      kv("release_element", "ultimate", r.ultimate),
                      kv("release_element", "fracture_strain", r.fracture_strain)));
     const double holding = a.engine.static_thrust + m.catapult.profile.take_tension;
-    line(out, "",
-         fmt::format("fracture load about {} (stress at the fracture strain, capped at ultimate, times the neck "
-                     "area); holding load about {} (engine thrust + take-tension)",
-                     units::format(fractureLoad(r), "kN", 4), units::format(holding, "kN", 4)));
+    const std::string hold = fmt::format("holding load about {} (engine thrust + take-tension)", units::format(holding, "kN", 4));
+    if (r.pull_elongation.empty()) {
+        // On monotonic loading the bilinear law breaks at σ(ε_m)·A_n: with
+        // linear hardening σ = (σ_y + H·ε_m)/(1 + H/E), capped at σ_u.
+        line(out, "",
+             fmt::format("fracture load about {} (stress at the fracture strain, capped at ultimate, times the neck "
+                         "area); {}",
+                         units::format(ReleaseElement(r).fractureForce(), "kN", 4), hold));
+    } else {
+        const std::string rows = fmt::format("{} pull rows to {}, {} fracture row{} at fracture_strain {} to {}",
+                                             r.pull_elongation.size(), units::format(r.pull_elongation.back(), "mm", 4),
+                                             r.fracture_strain_row.size(), r.fracture_strain_row.size() > 1 ? "s" : "",
+                                             units::formatNumber(r.fracture_strain_row.front()),
+                                             units::formatNumber(r.fracture_strain_row.back()));
+        line(out, "", "calibrated from the FE pin: " + rows +
+                          (h.pin_calibration.empty() ? std::string(", no pin_calibration") : ", pin " + h.pin_calibration));
+        try {
+            const ReleaseElement e(r);
+            line(out, "",
+                 fmt::format("peak load {}, fracture load {} at the pin's elongation {} (holdback {}); {}",
+                             units::format(e.peakForce(), "kN", 4), units::format(e.fractureForce(), "kN", 4),
+                             units::format(e.fracturePinElongation(), "mm", 4),
+                             units::format(e.fractureElongation(), "mm", 4), hold));
+        } catch (const std::invalid_argument& x) {
+            line(out, "", std::string(x.what()) + " (a run calibrates from the FE pin in process); " + hold);
+        }
+    }
     const CatapultSpec& c = m.catapult;
     line(out, "catapult",
          fmt::format("{} of {}, {}, {}", kv("catapult", "power_stroke", c.power_stroke),

@@ -448,44 +448,58 @@ void ModelDocument::edit(const std::string& path, const std::string& value, cons
 
 void ModelDocument::setRows(const std::string& element_path, const std::string& row,
                             const std::vector<std::string>& rows) {
+    setRows(element_path, {{row, rows}});
+}
+
+void ModelDocument::setRows(const std::string& element_path,
+                            const std::vector<std::pair<std::string, std::vector<std::string>>>& groups) {
     const std::string context = "path '" + element_path + "'";
     ModelDocument next(*this);
-    const Resolved r = resolve(*next.xml_, name_, element_path, context);
-    if (r.attribute || !r.last().element)
-        throw InputError(name_, 0, context + ": name an element the file has, without @ATTRIBUTE");
-    const XMLElement* parent = r.last().element;
-    const std::string nl = next.text_.find("\r\n") != std::string::npos ? "\r\n" : "\n";
-    // Remove the old rows, last first so that earlier offsets stay valid.
     {
-        const std::vector<TagSpan> tags = scanTags(next.text_);
-        std::vector<const TagSpan*> old;
-        for (const XMLElement* e = parent->FirstChildElement(row.c_str()); e; e = e->NextSiblingElement(row.c_str()))
-            old.push_back(&tagOf(tags, *next.xml_, e));
-        for (auto it = old.rbegin(); it != old.rend(); ++it) {
-            const TagSpan& t = **it;
-            if (!t.self_closing) throw InputError(name_, t.line, context + ": <" + row + "> rows must be empty elements");
-            std::size_t from = t.begin, to = t.close + 2;
-            if (startsLine(next.text_, from)) {  // the whole line
-                from -= indentAt(next.text_, from).size();
-                if (next.text_.compare(to, nl.size(), nl) == 0) to += nl.size();
+        const Resolved r = resolve(*next.xml_, name_, element_path, context);
+        if (r.attribute || !r.last().element)
+            throw InputError(name_, 0, context + ": name an element the file has, without @ATTRIBUTE");
+    }
+    const std::string nl = next.text_.find("\r\n") != std::string::npos ? "\r\n" : "\n";
+    // Each kind in turn; the kinds given later go first (each is inserted
+    // right after the start tag), so they end in the order given.
+    for (auto g = groups.rbegin(); g != groups.rend(); ++g) {
+        const std::string& row = g->first;
+        // Remove the old rows, last first so that earlier offsets stay valid.
+        {
+            const Resolved r = resolve(*next.xml_, name_, element_path, context);
+            const XMLElement* parent = r.last().element;
+            const std::vector<TagSpan> tags = scanTags(next.text_);
+            std::vector<const TagSpan*> old;
+            for (const XMLElement* e = parent->FirstChildElement(row.c_str()); e; e = e->NextSiblingElement(row.c_str()))
+                old.push_back(&tagOf(tags, *next.xml_, e));
+            for (auto it = old.rbegin(); it != old.rend(); ++it) {
+                const TagSpan& t = **it;
+                if (!t.self_closing) throw InputError(name_, t.line, context + ": <" + row + "> rows must be empty elements");
+                std::size_t from = t.begin, to = t.close + 2;
+                if (startsLine(next.text_, from)) {  // the whole line
+                    from -= indentAt(next.text_, from).size();
+                    if (next.text_.compare(to, nl.size(), nl) == 0) to += nl.size();
+                }
+                next.text_.erase(from, to - from);
             }
-            next.text_.erase(from, to - from);
+            next = ModelDocument(next.text_, next.name_);
+        }
+        // Insert the new ones right after the start tag.
+        const Resolved again = resolve(*next.xml_, name_, element_path, context);
+        const std::vector<TagSpan> tags = scanTags(next.text_);
+        const TagSpan& t = tagOf(tags, *next.xml_, again.last().element);
+        const std::string indent = indentAt(next.text_, t.begin) + "  ";
+        std::string block;
+        for (const std::string& attrs : g->second) block += nl + indent + "<" + row + " " + attrs + "/>";
+        if (block.empty()) continue;
+        if (t.self_closing) {
+            next.text_.replace(t.close, 2, ">" + block + nl + indentAt(next.text_, t.begin) + "</" + t.name + ">");
+        } else {
+            next.text_.insert(t.close + 1, block);
         }
         next = ModelDocument(next.text_, next.name_);
     }
-    // Insert the new ones right after the start tag.
-    const Resolved again = resolve(*next.xml_, name_, element_path, context);
-    const std::vector<TagSpan> tags = scanTags(next.text_);
-    const TagSpan& t = tagOf(tags, *next.xml_, again.last().element);
-    const std::string indent = indentAt(next.text_, t.begin) + "  ";
-    std::string block;
-    for (const std::string& attrs : rows) block += nl + indent + "<" + row + " " + attrs + "/>";
-    if (t.self_closing) {
-        next.text_.replace(t.close, 2, ">" + block + nl + indentAt(next.text_, t.begin) + "</" + t.name + ">");
-    } else {
-        next.text_.insert(t.close + 1, block);
-    }
-    next = ModelDocument(next.text_, next.name_);
     readModel(next);  // the rows must read back
     *this = next;
 }

@@ -239,8 +239,10 @@ Hookup solveHookup(const ModelSpec& spec) {
             const double pull = factor * (spec.catapult.profile.take_tension + spec.aircraft.engine.static_thrust);
             const double cos_h = std::sqrt(Lh * Lh - fit[2] * fit[2]) / Lh;
             const ReleaseElement& el = b->holdback->element();
+            // Up to its peak the element's force rises with the elongation
+            // (a calibrated backbone falls after it, before the fracture).
             const double d = solveMonotonic([&](double e) { return el.evaluate(e, 0.0, {}).force; },
-                                            pull / cos_h, 0.0, el.fractureElongation());
+                                            pull / cos_h, 0.0, el.peakElongation());
             b->system.realize(sb, Stage::Position);
             const Transform X = b->fuselage.getBodyTransform(sb);
             b->setEngagedPose(sb, Transform(X.R(), X.p() + Vec3(d / cos_h, 0, 0)));

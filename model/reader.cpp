@@ -8,6 +8,7 @@
 
 #include <tinyxml2.h>
 
+#include "model/fe_pin.h"
 #include "model/reader.h"
 #include "model/schema.h"
 #include "model/units.h"
@@ -180,6 +181,7 @@ struct Places {
     const XMLElement* aircraft = nullptr;
     std::vector<const XMLElement*> gears, oleos, tyres;  // in ModelSpec::gears order
     const XMLElement* release = nullptr;
+    const XMLElement* fe_pin = nullptr;  // <fe_pin>, else the release element
     const XMLElement* catapult = nullptr;
     const XMLElement* deck = nullptr;
     const XMLElement* simulation = nullptr;
@@ -286,6 +288,76 @@ private:
                              label(*previous) + " is the only row; a load-deflection curve needs at least 2 <load_point deflection=... load=.../> rows");
     }
 
+    // "<pull_point> rows" failures share their wording with <load_point>'s.
+    template <class Row>
+    [[noreturn]] void rowFail(const XMLElement& p, const char* attribute, const std::string& detail) const {
+        reader<Row>(p).fail(p.GetLineNum(), label(p) + " attribute '" + attribute + "': " +
+                                                std::string(trim(p.Attribute(attribute))) + " " + detail);
+    }
+
+    // The release element's optional calibration rows (the FE pin's backbone
+    // and fracture elongations, catapult calibrate): both or neither.
+    void readReleaseRows(const XMLElement& release, ReleaseElementParams& e) {
+        using Pull = schema::ReleasePullPoint;
+        using Fracture = schema::ReleaseFracturePoint;
+        const XMLElement* previous = nullptr;
+        for (const XMLElement* p = child(&release, "pull_point"); p; p = p->NextSiblingElement("pull_point")) {
+            const Pull row = read<Pull>(p);
+            if (!previous && row.elongation != 0.0)
+                rowFail<Pull>(*p, "elongation", "is not 0; the first row is the unloaded pin (0 mm, 0 kN)");
+            if (!previous && row.force != 0.0)
+                rowFail<Pull>(*p, "force", "is not 0; the first row is the unloaded pin (0 mm, 0 kN)");
+            if (previous && !(row.elongation > e.pull_elongation.back()))
+                rowFail<Pull>(*p, "elongation",
+                              "is not greater than the previous row's " + std::string(trim(previous->Attribute("elongation"))) +
+                                  " (line " + std::to_string(previous->GetLineNum()) + "); elongation must increase strictly");
+            if (previous) {
+                // The series law d = u + F/k_bar has one solution only if the
+                // backbone never falls faster than the bar stiffens.
+                const double slope = (row.force - e.pull_force.back()) / (row.elongation - e.pull_elongation.back());
+                if (!(slope > -e.bar_stiffness))
+                    rowFail<Pull>(*p, "force",
+                                  "falls from the previous row's " + std::string(trim(previous->Attribute("force"))) + " (line " +
+                                      std::to_string(previous->GetLineNum()) + ") at " + units::format(-slope, "kN/mm", 4) +
+                                      ", faster than the holdback's bar_stiffness " + units::format(e.bar_stiffness, "kN/mm", 4) +
+                                      "; the holdback would snap through");
+            }
+            e.pull_elongation.push_back(row.elongation);
+            e.pull_force.push_back(row.force);
+            previous = p;
+        }
+        const XMLElement* last_pull = previous;
+        if (e.pull_elongation.size() == 1)
+            throw InputError(doc_.name(), previous->GetLineNum(),
+                             label(*previous) + " is the only row; a backbone needs at least 2 <pull_point elongation=... force=.../> rows");
+        if (e.pull_force.size() >= 2 && !(e.pull_force[1] > 0.0))
+            rowFail<Pull>(*release.FirstChildElement("pull_point")->NextSiblingElement("pull_point"), "force",
+                          "is not > 0; the backbone must rise from the origin (its slope there is the elastic unloading's)");
+        previous = nullptr;
+        for (const XMLElement* p = child(&release, "fracture_point"); p; p = p->NextSiblingElement("fracture_point")) {
+            const Fracture row = read<Fracture>(p);
+            if (previous && !(row.fracture_strain > e.fracture_strain_row.back()))
+                rowFail<Fracture>(*p, "fracture_strain",
+                                  "is not greater than the previous row's " + std::string(trim(previous->Attribute("fracture_strain"))) +
+                                      " (line " + std::to_string(previous->GetLineNum()) + "); fracture_strain must increase strictly");
+            if (previous && !(row.elongation > e.fracture_elongation_row.back()))
+                rowFail<Fracture>(*p, "elongation",
+                                  "is not greater than the previous row's " + std::string(trim(previous->Attribute("elongation"))) +
+                                      " (line " + std::to_string(previous->GetLineNum()) + "); a tougher pin must stretch further");
+            e.fracture_strain_row.push_back(row.fracture_strain);
+            e.fracture_elongation_row.push_back(row.elongation);
+            previous = p;
+        }
+        if (last_pull && !previous)
+            throw InputError(doc_.name(), last_pull->GetLineNum(),
+                             label(release) + " has <pull_point> rows but no <fracture_point fracture_strain=... elongation=.../> "
+                                              "row; the calibrated element needs both (catapult calibrate writes them)");
+        if (previous && !last_pull)
+            throw InputError(doc_.name(), previous->GetLineNum(),
+                             label(release) + " has <fracture_point> rows but no <pull_point elongation=... force=.../> "
+                                              "rows; the calibrated element needs both (catapult calibrate writes them)");
+    }
+
     void readGears(const XMLElement* root, std::vector<GearSpec>& gears) {
         const schema::Element& spec = schema::binding<GearSpec>().element;
         const std::vector<std::string>& names = spec.attribute("name")->choices;
@@ -346,7 +418,26 @@ private:
         p.bar_stiffness = h.element.bar_stiffness;
         if (r) reader<ReleaseElementParams>(*r).fill(p);
         if (diameter) p.neck_area = schema::neckArea(*diameter);
+        if (r) {
+            readReleaseRows(*r, p);
+            if (const XMLAttribute* a = r->FindAttribute("pin_calibration")) {
+                const std::string v(trim(a->Value()));
+                const bool hex = v.size() == 16 && v.find_first_not_of("0123456789abcdef") == std::string::npos;
+                if (!hex)
+                    throw InputError(doc_.name(), a->GetLineNum(),
+                                     label(*r) + " attribute 'pin_calibration': '" + v +
+                                         "' is not 16 lower-case hex digits (the FE pin's hash that catapult calibrate writes)");
+                h.pin_calibration = v;
+            }
+        }
         h.element = p;
+        const XMLElement* pin = r ? child(r, "fe_pin") : nullptr;
+        at_.fe_pin = pin ? pin : at_.release;
+        if (pin) {
+            h.fe_pin = read<FePinSpec>(pin);
+            const std::optional<std::string> section = reader<FePinSpec>(*pin).choice("section");
+            h.fe_pin.quarter = section.value_or("quarter") == "quarter";
+        }
     }
 
     void readCatapult(const XMLElement* e, CatapultSpec& c) {
@@ -376,6 +467,29 @@ private:
         const XMLElement* where = e ? e : at_.root;
         const XMLAttribute* a = attribute ? where->FindAttribute(attribute) : nullptr;
         throw InputError(doc_.name(), a ? a->GetLineNum() : where->GetLineNum(), label(*where) + " " + detail);
+    }
+
+    // The FE pin's mesh and material, whatever the fidelity (a bad pin is a
+    // bad model): their own checks name the attribute ("pin: bar_diameter =
+    // ..."), which is on <release_element> (the neck, the material) or on
+    // <fe_pin> (the rest).
+    void checkFePin(const ModelSpec& m) const {
+        const fe::FePinParams p = fePinParams(m);
+        try {
+            fe::makePinMesh(p.geometry);
+            fe::ElastoPlastic material(p.material);
+        } catch (const std::invalid_argument& e) {
+            const std::string what = e.what();
+            const std::size_t colon = what.find(": "), equals = what.find(" =");
+            std::string attribute;
+            if (colon != std::string::npos && equals != std::string::npos && equals > colon)
+                attribute = what.substr(colon + 2, equals - colon - 2);
+            const bool on_release =
+                schema::binding<ReleaseElementParams>().element.attribute(attribute) != nullptr ||
+                attribute == "neck_diameter";
+            const XMLElement* where = on_release ? at_.release : at_.fe_pin;
+            fail(where, attribute.empty() ? nullptr : attribute.c_str(), what);
+        }
     }
 
     void checkConsistency(const ModelSpec& m) const {
@@ -435,6 +549,7 @@ private:
                  "ultimate " + show("release_element", "ultimate", r.ultimate) + " is less than yield " +
                      show("release_element", "yield", r.yield) + "; ultimate must be >= yield");
         }
+        checkFePin(m);
         const CatapultSpec& c = m.catapult;
         if (c.track_length < c.power_stroke) {
             fail(at_.catapult, "track_length",

@@ -13,6 +13,7 @@
 /// (ModelDocument is implemented in editor.cpp, readModel in reader.cpp.)
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/errors.h"
@@ -62,6 +63,11 @@ public:
     /// element's first children, one per line. Throws InputError for a path
     /// the file does not have or rows the schema rejects (nothing changed).
     void setRows(const std::string& element_path, const std::string& row, const std::vector<std::string>& rows);
+    /// setRows for several kinds of row at once (each kind's rows replaced,
+    /// the kinds in the order given), checked together: for rows that are
+    /// valid only with each other (<pull_point> and <fracture_point>).
+    void setRows(const std::string& element_path,
+                 const std::vector<std::pair<std::string, std::vector<std::string>>>& groups);
 
     /// The file's text, edits included.
     const std::string& text() const { return text_; }

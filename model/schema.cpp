@@ -71,6 +71,12 @@ public:
         return *this;
     }
 
+    // A word read by hand in the reader ("" default: not written).
+    Builder& text(std::string name, std::string meaning) {
+        add(std::move(name), Kind::Text, "", 0, kAnyLow, kAnyHigh, std::move(meaning));
+        return *this;
+    }
+
     Builder& key(std::vector<std::string> choices, std::string meaning) {
         Attribute& a = add("name", Kind::Key, "", 0, kAnyLow, kAnyHigh, std::move(meaning));
         a.choices = std::move(choices);
@@ -214,10 +220,11 @@ const std::vector<Material>& materials() {
     static const std::vector<Material> m = {
         {"steel",
          {{"density", 7850}, {"E", 205e9}, {"nu", 0.29}, {"yield", 450e6}, {"ultimate", 585e6},
-          {"hardening", 450e6}}},
+          {"hardening", 450e6}, {"uniform_strain", 0.12}}},
+        // The seed's Table 1 (density, E, nu, yield); the rest as the steel.
         {"seed_replica",
          {{"density", 2700}, {"E", 70e9}, {"nu", 0.3}, {"yield", 450e6}, {"ultimate", 585e6},
-          {"hardening", 450e6}}},
+          {"hardening", 450e6}, {"uniform_strain", 0.12}}},
     };
     return m;
 }
@@ -238,6 +245,7 @@ std::string_view Attribute::bareUnit() const {
 
 std::string Attribute::allowed() const {
     if (kind == Kind::Choice || kind == Kind::Key) return join(choices, " | ");
+    if (kind == Kind::Text) return "text";
     const bool low = std::isfinite(min.value), high = std::isfinite(max.value);
     const std::string suffix = unit.empty() ? "" : " " + unit;
     const double scale = units::parseUnit(unit).scale;
@@ -255,6 +263,7 @@ std::string Attribute::defaultText() const {
     switch (kind) {
         case Kind::Choice: return default_choice;
         case Kind::Key: return "required";
+        case Kind::Text: return "none";
         case Kind::Integer: return units::formatNumber(default_value, 10);
         case Kind::Real: break;
     }
@@ -315,6 +324,9 @@ void validate(const Attribute& a, std::string_view text) {
         case Kind::Integer: readInteger(a, text); return;
         case Kind::Choice:
         case Kind::Key: readChoice(a, text); return;
+        case Kind::Text:
+            if (trim(text).empty()) throw units::ValueError("an empty value; write the text or leave the attribute out");
+            return;
     }
 }
 
@@ -582,20 +594,76 @@ template <>
 const Binding<ReleaseElementParams>& binding<ReleaseElementParams>() {
     static const Binding<Release> b = [] {
         const double neck_diameter = std::sqrt(4.0 * Release{}.neck_area / kPi);
-        return Builder<Release>("release_element", "the necked breaking pin: elastic-plastic bar that fractures at strain eps_m")
-            .choice("material", materialNames(), "steel", "sets density, E, nu, yield, ultimate, hardening (explicit attributes override)")
+        return Builder<Release>("release_element", "the necked breaking pin: elastic-plastic bar that fractures at strain eps_m (the lumped element's law; with <pull_point> and <fracture_point> rows, the FE pin's measured curve)")
+            .choice("material", materialNames(), "steel", "sets density, E, nu, yield, ultimate, hardening, uniform_strain (explicit attributes override)")
             .unbound("neck_diameter", "mm", neck_diameter, gt(0), le(200), "neck diameter d (neck area pi*d^2/4)")
             .real("neck_length", &Release::neck_length, "mm", gt(0), le(500), "neck length L_n")
             .real("density", &Release::density, "kg/m^3", gt(0), le(25000), "density (default from material)")
             .real("E", &Release::E, "GPa", gt(0), le(1000), "Young's modulus (default from material)")
             .real("nu", &Release::nu, "", ge(0), lt(0.5), "Poisson's ratio (default from material)")
             .real("yield", &Release::yield, "MPa", gt(0), le(5000), "yield strength sigma_y (default from material)")
-            .real("ultimate", &Release::ultimate, "MPa", gt(0), le(5000), "ultimate strength sigma_u, the stress cap (default from material)")
-            .real("hardening", &Release::hardening, "MPa", ge(0), le(1e6), "plastic hardening modulus H (default from material)")
-            .real("fracture_strain", &Release::fracture_strain, "", gt(0), le(1), "fracture strain eps_m")
-            .real("removal_time", &Release::removal_time, "ms", gt(0), le(1000), "time over which the broken element lets go")
+            .real("ultimate", &Release::ultimate, "MPa", gt(0), le(5000), "tensile strength sigma_u, the largest engineering stress of a tensile test (lumped element: its stress cap; default from material)")
+            .real("hardening", &Release::hardening, "MPa", ge(0), le(1e6), "lumped element: plastic hardening modulus H (default from material)")
+            .real("uniform_strain", &Release::uniform_strain, "", gt(0), lt(1), "FE pin: plastic log strain at the tensile test's largest load, where necking starts (default from material)")
+            .real("damage_onset", &Release::damage_onset, "", ge(0), le(10), "FE pin: equivalent strain (Eq. 26) where the isotropic damage starts")
+            .real("damage_at_fracture", &Release::damage_at_fracture, "", ge(0), lt(1), "FE pin: damage D at the fracture strain (the stress scaled by 1 - D, rising linearly from the onset)")
+            .real("fracture_strain", &Release::fracture_strain, "", gt(0), le(1), "fracture strain eps_m (Eq. 26 equivalent strain)")
+            .real("removal_time", &Release::removal_time, "ms", gt(0), le(1000), "lumped element: time over which the broken element lets go (the FE pin removes a failed element over 100 steps)")
+            .text("pin_calibration", "the FE pin the <pull_point> and <fracture_point> rows were written from (catapult calibrate): a hash of its shape, mesh, material and integration, eps_m excluded; other rows are stale and a run recalibrates in process")
+            .children({"pull_point", "fracture_point", "fe_pin"})
             .build();
     }();
+    return b;
+}
+
+template <>
+const Binding<ReleasePullPoint>& binding<ReleasePullPoint>() {
+    using P = ReleasePullPoint;
+    static const Binding<P> b =
+        Builder<P>("pull_point", "one row of the release element's backbone, the FE pin's pull against its own elongation on monotonic "
+                                 "loading (catapult calibrate); with <fracture_point> rows (at least 2 rows, from 0 mm and 0 kN, elongation "
+                                 "strictly increasing) it replaces the lumped element's bilinear law")
+            .real("elongation", &P::elongation, "mm", ge(0), le(1000), "the pin's own elongation u (the holdback bar excluded)").required()
+            .real("force", &P::force, "kN", ge(0), le(1e5), "the pin's pull at that elongation").required()
+            .repeated()
+            .build();
+    return b;
+}
+
+template <>
+const Binding<ReleaseFracturePoint>& binding<ReleaseFracturePoint>() {
+    using P = ReleaseFracturePoint;
+    static const Binding<P> b =
+        Builder<P>("fracture_point", "the FE pin's own elongation at fracture for one fracture strain (catapult calibrate); the "
+                                     "element breaks at the elongation interpolated at its fracture_strain (rows: fracture_strain "
+                                     "strictly increasing, elongation increasing)")
+            .real("fracture_strain", &P::fracture_strain, "", gt(0), le(1), "the fracture strain eps_m of the pull").required()
+            .real("elongation", &P::elongation, "mm", gt(0), le(1000), "the pin's own elongation at its first element failure").required()
+            .repeated()
+            .build();
+    return b;
+}
+
+template <>
+const Binding<FePinSpec>& binding<FePinSpec>() {
+    using P = FePinSpec;
+    static const Binding<P> b =
+        Builder<P>("fe_pin", "the finite-element breaking pin (full fidelity): shank and transition either side of the neck, its mesh and integration")
+            .real("bar_diameter", &P::bar_diameter, "mm", gt(0), le(500), "diameter of the shanks either side of the neck (> neck_diameter)")
+            .real("transition_length", &P::transition_length, "mm", gt(0), le(500), "neck to shank, a cosine profile with no kink at either end")
+            .real("shank_length", &P::shank_length, "mm", gt(0), le(1000), "each shank, from the transition to the grip")
+            .integer("core", &P::core, 2, 50, "section: elements along each edge of the core square of a quarter section")
+            .integer("ring", &P::ring, 1, 50, "section: elements from the core square out to the surface")
+            .integer("along_neck", &P::along_neck, 4, 500, "elements along the neck")
+            .integer("along_transition", &P::along_transition, 2, 200, "elements along each transition")
+            .integer("along_shank", &P::along_shank, 1, 200, "elements along each shank")
+            .choice("section", {"quarter", "full"}, "quarter", "quarter: a quarter of the section with symmetry planes (axial load); full: the whole section")
+            .real("time_step", &P::time_step, "us", ge(0), lt(1000), "mass-scaling target step while tensioning (quasi-static; the added mass is reported); 0: no scaling")
+            .real("necking_time_step", &P::necking_time_step, "us", ge(0), lt(1000), "mass-scaling target step from the necking onset on (the largest plastic strain reaching uniform_strain); 0: the physical mass")
+            .real("hourglass", &P::hourglass, "", ge(0), le(0.5), "hourglass stiffness coefficient of the one-point elements")
+            .real("damping", &P::damping, "", ge(0), lt(0.5), "viscous damping of the highest mode, fraction of critical")
+            .real("regularisation_length", &P::regularisation_length, "mm", ge(0), le(100), "radius of the sphere the equivalent strain is averaged over for damage and failure (0: each element its own)")
+            .build();
     return b;
 }
 
@@ -695,7 +763,9 @@ const std::vector<const Element*>& elements() {
         &binding<TyreLoadPoint>().element,    &binding<FeTyreSpec>().element,
         &binding<fe::MooneyRivlinParams>().element, &binding<fe::MembraneMaterial>().element,
         &binding<LaunchBarSpec>().element,    &binding<HoldbackSpec>().element,
-        &binding<ReleaseElementParams>().element, &binding<CatapultSpec>().element,
+        &binding<ReleaseElementParams>().element, &binding<ReleasePullPoint>().element,
+        &binding<ReleaseFracturePoint>().element, &binding<FePinSpec>().element,
+        &binding<CatapultSpec>().element,
         &binding<LinearMotorParams>().element, &binding<ThrustProfileParams>().element,
         &binding<ShuttleBrakeParams>().element, &binding<DeckSpec>().element,
         &binding<SimulationSpec>().element,

@@ -11,8 +11,8 @@
 ///
 /// Attributes that map one-to-one onto a struct field are bound to it
 /// (Binding<T>::fields); the few that do not (gear `name`, release element
-/// `material` and `neck_diameter`, `simulation@fidelity`, the root `version`)
-/// are in the table too and read by hand in reader.cpp.
+/// `material`, `neck_diameter` and `pin_calibration`, `simulation@fidelity`,
+/// the root `version`) are in the table too and read by hand in reader.cpp.
 #include <cstddef>
 #include <limits>
 #include <string>
@@ -30,6 +30,7 @@ enum class Kind {
     Integer,  ///< a dimensionless whole number
     Choice,   ///< one word of a list
     Key,      ///< the `name` that tells repeated elements apart
+    Text,     ///< a word kept as written (checked by its reader)
 };
 
 /// One end of an allowed range, SI.
@@ -107,6 +108,18 @@ struct TyreLoadPoint {
     double deflection = 0, load = 0;
 };
 
+/// One row of the release element's backbone (holdback/release_element/
+/// pull_point): the FE pin's own elongation and pull on monotonic loading, SI.
+struct ReleasePullPoint {
+    double elongation = 0, force = 0;
+};
+
+/// One row of the release element's fracture elongations
+/// (holdback/release_element/fracture_point), SI.
+struct ReleaseFracturePoint {
+    double fracture_strain = 0, elongation = 0;
+};
+
 /// Where a bound attribute's value goes in its struct.
 template <class T>
 using Member = std::variant<double T::*, int T::*, double& (*)(T&)>;
@@ -143,6 +156,8 @@ template <> const Binding<AnalyticTyreParams>& binding<AnalyticTyreParams>();
 template <> const Binding<LaunchBarSpec>& binding<LaunchBarSpec>();
 template <> const Binding<HoldbackSpec>& binding<HoldbackSpec>();
 template <> const Binding<ReleaseElementParams>& binding<ReleaseElementParams>();
+template <> const Binding<ReleasePullPoint>& binding<ReleasePullPoint>();
+template <> const Binding<ReleaseFracturePoint>& binding<ReleaseFracturePoint>();
 template <> const Binding<CatapultSpec>& binding<CatapultSpec>();
 template <> const Binding<LinearMotorParams>& binding<LinearMotorParams>();
 template <> const Binding<ThrustProfileParams>& binding<ThrustProfileParams>();

@@ -69,6 +69,23 @@ struct LaunchBarSpec {
     double retract_damping = 2.0e3;   ///< N·m·s/rad
 };
 
+/// The finite-element breaking pin (full fidelity): its shape beyond the
+/// neck, the mesh and the explicit integration (fe::FePinParams). The neck
+/// and the material are the release element's.
+struct FePinSpec {
+    double bar_diameter = 0.032;         ///< the shanks either side of the neck, m
+    double transition_length = 0.012;    ///< neck to shank (a cosine profile), m
+    double shank_length = 0.016;         ///< each shank, m
+    int core = 2, ring = 1;              ///< section: elements along the core square's edge, and around it
+    int along_neck = 8, along_transition = 3, along_shank = 2;
+    bool quarter = true;                 ///< a quarter section with symmetry planes (else the full section)
+    double time_step = 10e-6;            ///< mass-scaling target step while tensioning, s (0: none)
+    double necking_time_step = 2e-6;     ///< the target from the necking onset on, s (0: none)
+    double hourglass = 0.01;             ///< hourglass coefficient (the pin test: at 0.05 the coarse neck peaks 6 % above σ_u·A)
+    double damping = 0.05;               ///< viscous damping of the highest mode, fraction of critical
+    double regularisation_length = 5e-3;  ///< radius of the strain average for damage and failure, m
+};
+
 /// The holdback runs from the fitting on the nose gear piston aft and down to
 /// an anchor on the deck; its angle follows from the hook-up geometry.
 struct HoldbackSpec {
@@ -76,6 +93,11 @@ struct HoldbackSpec {
     double fitting_z = 0.05;          ///< above the fully extended axle, m
     double length = 1.2;              ///< fitting to the deck anchor (on the deck, aft), m
     ReleaseElementParams element;
+    FePinSpec fe_pin;
+    /// <release_element pin_calibration>: pinCalibrationHash (model/fe_pin.h)
+    /// of the FE pin the element's pull and fracture rows were written from
+    /// ("" if none): rows of another pin are stale.
+    std::string pin_calibration;
 };
 
 struct CatapultSpec {

@@ -98,16 +98,18 @@ if [[ -x build/bench_fe ]]; then
     build/bench_fe --benchmark_min_time=0.2 2>/dev/null | grep -E "^(BM|Hex|Membrane|Cavity|Fe)" || build/bench_fe --benchmark_min_time=0.2
 fi
 
-# With --full: one default launch at full fidelity (four FE tyres), with the
-# share of the wall time in the FE tyres' set-up (inflation, calibration,
-# pressing) and stepping, the rest being Simbody, coupling and outputs.
+# With --full: one default launch at full fidelity (four FE tyres and the FE
+# pin), with the share of the wall time in the FE tyres' set-up (inflation,
+# calibration, pressing) and stepping, the FE pin's set-up and stepping (its
+# own thread's time, which overlaps the tyres': an upper bound on what it
+# adds), the rest being Simbody, coupling and outputs.
 if [[ "${CATAPULT_BENCH_FULL:-0}" == 1 ]]; then
     full="$tmp/full"
     t0=$(date +%s.%N)
     # CATAPULT_BENCH_FULL_T_END=1.0 (say) times the first part of the launch only.
     sets=()
     [[ -n "${CATAPULT_BENCH_FULL_T_END:-}" ]] && sets=(--set "simulation@t_end=${CATAPULT_BENCH_FULL_T_END}")
-    build/catapult run data/models/uav20t.xml --fidelity full --quiet --out "$full" "${sets[@]}"
+    build/catapult run data/models/uav20t.xml --fidelity full --quiet --out "$full" ${sets[@]+"${sets[@]}"}
     t1=$(date +%s.%N)
     "$CATAPULT_PYTHON" - "$full/summary.json" "$t0" "$t1" <<'PY'
 import json, sys
@@ -124,5 +126,13 @@ sim = s.get("simulated_time_s") or 0
 if sim > 0:
     print(f"  FE stepping {fe / sim:.1f} s per simulated second (four tyres on two cores)")
 print(f"  FE step {s.get('fe_step_s')} s; end speed {s.get('end_speed_mps')} m/s")
+pin = (s.get("pin_setup_wall_time_s") or 0) + (s.get("pin_wall_time_s") or 0)
+print(f"  FE pin: set-up {s.get('pin_setup_wall_time_s') or 0:.2f} s, stepping {s.get('pin_wall_time_s') or 0:.2f} s "
+      f"(its own thread, overlapping the tyres'): {100 * pin / wall:.1f} % of the process wall")
+print(f"    {s.get('pin_elements')} elements, step {s.get('pin_step_s')} s (unscaled {s.get('pin_unscaled_step_s')} s), "
+      f"mass {s.get('pin_mass_kg')} kg + {s.get('pin_added_mass_kg')} kg added while tensioning, "
+      f"{s.get('pin_added_mass_necking_kg')} kg from necking on")
+print(f"    release {s.get('release_time_s')} s holding {s.get('release_element_fracture_load_N')} N, "
+      f"broken through {s.get('pin_separation_time_s')} s")
 PY
 fi

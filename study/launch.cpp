@@ -17,6 +17,7 @@
 
 #include "model/builder.h"
 #include "model/errors.h"
+#include "model/fe_pin.h"
 #include "model/fe_tyres.h"
 #include "subsystems/fe/vtk_writer.h"
 #include "study/stepper.h"
@@ -61,8 +62,9 @@ public:
         getTriggerInfo().setTriggerOnFallingSignTransition(false);
     }
     Real getValue(const State& s) const override {
+        if (m_.holdback->heldLoad(s).active) return -1.0;  // the FE pin breaks on its own (exchange)
         if (m_.holdback->history(s).failure_time >= 0) return 1.0;
-        return m_.holdback->report(s).element.strain - m_.spec.holdback.element.fracture_strain;
+        return m_.holdback->report(s).element.fracture_margin;
     }
     void handleEvent(State& s, Real, bool&) const override {
         if (log_.release) return;
@@ -470,6 +472,18 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     // by more than 2 %: the tyre edited since it was calibrated) are replaced
     // by a fresh calibration, the hook-up solved again, and the run says so.
     std::vector<std::string> setup_notes;
+    // The lumped release element follows the FE pin's pull (the model's rows
+    // when they describe this pin, else a pull now): the reduced run's
+    // holdback and the hook-up of both fidelities.
+    {
+        std::string note;
+        try {
+            spec.holdback.element = calibratedReleaseElement(spec_in, &note);
+        } catch (const std::runtime_error& e) {
+            throw RunError(fmt::format("release element: calibrating from the FE pin failed: {}", e.what()));
+        }
+        if (!note.empty()) setup_notes.push_back(note);
+    }
     std::vector<char> calibrated(spec.gears.size(), 0);
     auto calibrate = [&](std::size_t g) {
         const TyreCurve& c = cachedCurve(spec_in, g);
@@ -570,6 +584,31 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             m.gears[w.gear]->setHeldLoad(s, w.wheel, w.held);
         }
     }
+    // The FE pin: preloaded at rest to the hook-up's holdback force (the
+    // holdback's length at hook-up is what makes it carry that load), from
+    // then on driven by the fitting's elongation along the holdback line.
+    std::optional<fe::FePin> pin;
+    double pin_d0_model = 0, pin_d0 = 0, pin_setup_wall = 0, pin_wall = 0, pin_fracture_force = 0;
+    bool pin_separation_noted = false;
+    if (full) {
+        const auto p0 = std::chrono::steady_clock::now();
+        pin.emplace(fePinParams(spec_in));
+        m.system.realize(s, Stage::Velocity);
+        const HoldbackReport h0 = m.holdback->report(s);
+        pin_d0_model = h0.elongation;
+        try {
+            pin_d0 = pin->preload(h0.element.force);
+        } catch (const std::runtime_error& e) {
+            throw RunError(fmt::format("{} at the hook-up (t = 0)", e.what()));
+        }
+        pin->setTime(0.0);
+        m.holdback->setHeldLoad(s, {true, pin->status().force, pin->status().max_equivalent_strain});
+        log.note(0.0, fmt::format("release element (FE pin): {} elements, step {:.3g} us (unscaled {:.3g} us), "
+                                  "mass {:.3f} kg with {:.1f} kg added by mass scaling, preloaded to {:.1f} kN",
+                                  pin->block().elementCount(), 1e6 * pin->step(), 1e6 * pin->unscaledStep(),
+                                  pin->physicalMass(), pin->addedMassTensioning(), h0.element.force / 1e3));
+        pin_setup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+    }
     const double fe_setup_wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count() -
                                  calibration_wall - hookup_wall - recalibration_wall;
 
@@ -660,6 +699,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     };
     hooks.sync = [&](const State& adv, State& rep) {
         m.holdback->setHistory(rep, m.holdback->history(adv));
+        m.holdback->setHeldLoad(rep, m.holdback->heldLoad(adv));
         if (full)
             for (const FeWheel& w : fe) m.gears[w.gear]->setHeldLoad(rep, w.wheel, m.gears[w.gear]->heldLoad(adv, w.wheel));
     };
@@ -677,6 +717,14 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     std::unique_ptr<fe::VtkSeries> vtk;
     std::vector<fe::VtkGrid> grids;
     double next_vtk = 0;
+    fe::VtkGrid pin_grid;
+    if (pin) {
+        pin_grid.hexahedra = pin->mesh().hexahedra;
+        const std::size_t ne = pin_grid.hexahedra.size();
+        pin_grid.cell_scalars = {{"plastic_strain", std::vector<double>(ne)},
+                                 {"equivalent_strain", std::vector<double>(ne)},
+                                 {"survival", std::vector<double>(ne)}};
+    }
     auto writeVtk = [&](double t) {
         if (!vtk || t + 1e-12 < next_vtk) return;
         std::vector<fe::VtkPart> parts;
@@ -685,6 +733,25 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             grids[k].points = fe[k].tyre.positions();
             grids[k].point_vectors[0].values = fe[k].tyre.velocities();
             parts.push_back({fmt::format("{}_{}", spec.gears[fe[k].gear].name, fe[k].wheel + 1), &grids[k]});
+        }
+        if (pin) {
+            // The pin laid along the holdback line from the deck anchor (its
+            // own x), with each element's state.
+            const HoldbackReport h = m.holdback->report(integ.getAdvancedState());
+            const Vec3 anchor = m.holdback->geometry(integ.getAdvancedState()).anchor_G;
+            const Vec3 axis = (h.fitting_G - anchor).normalize();
+            const Eigen::Vector3d ex(axis[0], axis[1], axis[2]);
+            Eigen::Vector3d ey = Eigen::Vector3d::UnitY() - ex.y() * ex;
+            ey.normalize();
+            const Eigen::Vector3d ez = ex.cross(ey), o(anchor[0], anchor[1], anchor[2]);
+            pin_grid.points.clear();
+            for (const Eigen::Vector3d& p : pin->positions()) pin_grid.points.push_back(o + p.x() * ex + p.y() * ey + p.z() * ez);
+            for (int e = 0; e < pin->block().elementCount(); ++e) {
+                pin_grid.cell_scalars[0].values[e] = pin->block().plasticStrain(e);
+                pin_grid.cell_scalars[1].values[e] = pin->drivingStrain(e);
+                pin_grid.cell_scalars[2].values[e] = pin->survival(e);
+            }
+            parts.push_back({"release_element", &pin_grid});
         }
         vtk->writeFrame(t, parts);
         next_vtk += options.vtk_interval;
@@ -746,7 +813,21 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             active.clear();
             for (std::size_t k = 0; k < fe.size(); ++k)
                 if (fe[k].image_of < 0) active.push_back(k);
+            // The pin, while it holds anything, is one more job: the fitting
+            // aims at its elongation now extrapolated by H.
+            const bool pin_live = pin && !(pin->separated() && pin->status().force == 0.0);
+            double pin_target = 0, pin_force = 0;
+            if (pin_live) {
+                const HoldbackReport h = m.holdback->report(adv);
+                pin_target = h.elongation - pin_d0_model + pin_d0 + H * h.elongation_rate;
+            }
             auto work = [&](std::size_t a) {
+                if (a == active.size()) {
+                    const auto p0 = std::chrono::steady_clock::now();
+                    pin_force = pin->advance(H, pin_target);
+                    pin_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - p0).count();
+                    return;
+                }
                 const std::size_t k = active[a];
                 fe::FeTyre& tyre = fe[k].tyre;
                 if (tyre.carried()) {
@@ -758,13 +839,14 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
             };
             // Carried tyres cost microseconds: a second thread only for two
             // or more integrated ones.
-            std::size_t integrated = 0;
+            std::size_t integrated = pin_live ? 1 : 0;
             for (std::size_t k : active) integrated += fe[k].tyre.carried() ? 0 : 1;
+            const std::size_t jobs = active.size() + (pin_live ? 1 : 0);
             try {
                 if (integrated < 2) {
-                    for (std::size_t a = 0; a < active.size(); ++a) work(a);
+                    for (std::size_t a = 0; a < jobs; ++a) work(a);
                 } else {
-                    onTwoCores(active.size(), work);
+                    onTwoCores(jobs, work);
                 }
             } catch (const RunError&) {
                 throw;
@@ -780,6 +862,27 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
                 contact[fe[k].gear] += held.nodes_in_contact;
                 m.gears[fe[k].gear]->setHeldLoad(adv, fe[k].wheel, held);
                 fe[k].m0 = m1[k];
+            }
+            if (pin && !pin_live) m.holdback->setHeldLoad(adv, {true, 0.0, pin->status().max_equivalent_strain});
+            if (pin_live) {
+                const fe::FePinStatus& ps = pin->status();
+                m.holdback->setHeldLoad(adv, {true, pin_force, ps.max_equivalent_strain});
+                if (ps.first_failure_time >= 0 && !log.release) {
+                    log.release = ps.first_failure_time;
+                    pin_fracture_force = pin_force;
+                    log.note(ps.first_failure_time, "release");
+                    log.note(ps.first_failure_time,
+                             fmt::format("release element (FE pin): first element failed (regularised equivalent "
+                                         "strain {:.3f} >= fracture strain), holding {:.1f} kN",
+                                         ps.max_equivalent_strain, pin_force / 1e3));
+                }
+                if (pin->separated() && !pin_separation_noted) {
+                    pin_separation_noted = true;
+                    log.note(ps.separation_time,
+                             fmt::format("release element (FE pin): broken through ({} elements failed); the bar "
+                                         "lets go over the next {} steps",
+                                         ps.failed_elements, pin->params().removal_steps));
+                }
             }
             // Tyres in the air are carried rigidly; near the deck integrated again.
             const double t_end_step = adv.getTime() + H;
@@ -891,7 +994,7 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     S["tail_strike_time_s"] = log.tail_strike;
     S["min_tail_clearance_m"] = m.tail_bumper ? std::optional<double>(peaks.tail_clearance) : std::nullopt;
     S["max_tail_bumper_force_N"] = m.tail_bumper ? std::optional<double>(peaks.tail_force) : std::nullopt;
-    S["release_element_fracture_load_N"] = m.holdback->element().fractureForce();
+    S["release_element_fracture_load_N"] = pin ? pin_fracture_force : m.holdback->element().fractureForce();
     S["hold_force_N"] = m.catapult->profile().hold_force;
     S["tow_height_m"] = hook.tow_height;
     S["hookup_holdback_force_N"] = ser.rows.front()[ser.index("holdback_force_N")];
@@ -911,6 +1014,19 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
         S["fe_wall_time_s"] = fe_wall;
         S["fe_energy_J"] = eb.fe;
         S["fe_step_s"] = fe.empty() ? 0.0 : fe.front().tyre.step();
+        const fe::FePinEnergies pe = pin->energies();
+        S["pin_elements"] = pin->block().elementCount();
+        S["pin_step_s"] = pin->step();
+        S["pin_unscaled_step_s"] = pin->unscaledStep();
+        S["pin_mass_kg"] = pin->physicalMass();
+        S["pin_added_mass_kg"] = pin->addedMassTensioning();
+        S["pin_added_mass_necking_kg"] = pin->addedMass();
+        S["pin_necking_time_s"] = pin->neckingTime() >= 0 ? std::optional<double>(pin->neckingTime()) : std::nullopt;
+        S["pin_separation_time_s"] = pin->separated() ? std::optional<double>(pin->status().separation_time) : std::nullopt;
+        S["pin_failed_elements"] = pin->status().failed_elements;
+        S["pin_energy_residual"] = std::abs(pe.residual()) / std::max(pe.work_in, 1.0);
+        S["pin_setup_wall_time_s"] = pin_setup_wall;
+        S["pin_wall_time_s"] = pin_wall;
     }
     S["hookup_iterations"] = hook.iterations;
     S["steps"] = integ.getNumStepsTaken();

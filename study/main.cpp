@@ -2,8 +2,12 @@
 // 2 bad usage or bad input, 1 a run that failed.
 #include <unistd.h>
 
+#include <algorithm>
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <future>
 #include <iostream>
 #include <map>
 #include <string>
@@ -14,6 +18,7 @@
 
 #include "model/describe.h"
 #include "model/errors.h"
+#include "model/fe_pin.h"
 #include "model/fe_tyres.h"
 #include "model/reader.h"
 #include "study/launch.h"
@@ -73,9 +78,7 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
 // tyre is pressed onto the deck and its static load-deflection curve is
 // written as the tyre's <load_point> rows, measured from its inflated radius
 // (load_radius).
-int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet) {
-    ModelDocument doc = ModelDocument::load(model);
-    const ModelSpec spec = readModel(doc);
+void calibrateTyres(ModelDocument& doc, const ModelSpec& spec, bool quiet) {
     std::map<std::string, TyreCurve> done;  // the twin main gears share one tyre
     for (std::size_t g = 0; g < spec.gears.size(); ++g) {
         const std::string key = feTyreKey(feTyreParams(spec, g));
@@ -96,6 +99,88 @@ int calibrateCommand(const std::string& model, const std::string& outfile, bool 
                 std::cout << fmt::format("  {:7.2f} mm  {:9.3f} kN\n", c.deflection[i] * 1e3, c.load[i] / 1e3);
         }
     }
+}
+
+// The fracture strains `catapult calibrate` pulls the FE pin at (and the
+// model's own): the range studies sweep (the seed's 0.27-0.33 and beyond).
+const std::vector<double> kCalibrationFractureStrains = {0.26, 0.28, 0.30, 0.32, 0.34};
+
+// Calibrates the lumped release element from the FE pin: the pin is pulled
+// slowly to its first element failure at each fracture strain (two at a
+// time); the pull at the model's ε_m gives the backbone (<pull_point> rows),
+// every pull its fracture elongation (<fracture_point> rows), and
+// pin_calibration names the pin they describe.
+void calibratePin(ModelDocument& doc, const ModelSpec& spec, bool quiet) {
+    const fe::FePinParams base = fePinParams(spec);
+    const double own = spec.holdback.element.fracture_strain;
+    std::vector<double> strains = kCalibrationFractureStrains;
+    bool listed = false;
+    for (double e : strains) listed = listed || std::abs(e - own) <= 1e-9;
+    if (!listed) strains.push_back(own);
+    std::sort(strains.begin(), strains.end());
+    if (!quiet) {
+        std::string list;
+        for (double e : strains) list += (list.empty() ? "" : ", ") + fmt::format("{}", e);
+        std::cerr << "pulling the FE pin to its first element failure at fracture_strain " << list << "...\n";
+    }
+    std::vector<PinPullCurve> pulls(strains.size());
+    std::atomic<std::size_t> next{0};
+    auto worker = [&] {
+        for (std::size_t i = next++; i < strains.size(); i = next++) {
+            fe::FePinParams p = base;
+            p.material.fracture_strain = strains[i];
+            pulls[i] = pullCurve(p);
+        }
+    };
+    std::future<void> other = std::async(std::launch::async, worker);  // the machine's two cores
+    try {
+        worker();
+    } catch (...) {
+        other.wait();
+        throw;
+    }
+    other.get();
+
+    std::vector<PinPull> all;
+    for (std::size_t i = 0; i < strains.size(); ++i) all.push_back({strains[i], pulls[i]});
+    const ReleaseElementParams e = withPinRows(spec.holdback.element, all);
+    std::size_t mine = 0;
+    for (std::size_t i = 0; i < strains.size(); ++i)
+        if (std::abs(strains[i] - own) < std::abs(strains[mine] - own)) mine = i;
+    std::vector<std::string> pull_rows, fracture_rows;
+    std::string last;
+    for (std::size_t i = 0; i < e.pull_elongation.size(); ++i) {
+        const std::string u = fmt::format("{:.4f}", e.pull_elongation[i] * 1e3);
+        if (u == last) continue;  // rows closer than the written 0.1 um: one is enough
+        last = u;
+        pull_rows.push_back(fmt::format("elongation=\"{} mm\" force=\"{:.3f} kN\"", u, e.pull_force[i] / 1e3));
+    }
+    for (std::size_t i = 0; i < e.fracture_strain_row.size(); ++i)
+        fracture_rows.push_back(fmt::format("fracture_strain=\"{}\" elongation=\"{:.4f} mm\"", e.fracture_strain_row[i],
+                                            e.fracture_elongation_row[i] * 1e3));
+    const std::string element = "holdback/release_element";
+    doc.set(element + "@pin_calibration", pinCalibrationHash(base));
+    doc.setRows(element, {{"pull_point", pull_rows}, {"fracture_point", fracture_rows}});
+    if (!quiet) {
+        const PinPullCurve& b = pulls[mine];
+        std::cout << fmt::format("release element: FE pin {}; backbone from the pull at fracture_strain {} (peak {:.3f} kN; "
+                                 "its rows within {:.3f} kN of every step of the pull), on through the tougher pulls' "
+                                 "fracture points\n",
+                                 pinCalibrationHash(base), strains[mine], b.peak_force / 1e3, b.row_error / 1e3);
+        for (std::size_t i = 0; i < e.pull_elongation.size(); ++i)
+            std::cout << fmt::format("  {:8.4f} mm  {:9.3f} kN\n", e.pull_elongation[i] * 1e3, e.pull_force[i] / 1e3);
+        std::cout << "  fracture (first element failure):\n";
+        for (std::size_t i = 0; i < strains.size(); ++i)
+            std::cout << fmt::format("  fracture_strain {:<5}  {:8.4f} mm  {:9.3f} kN\n", fmt::format("{}", strains[i]),
+                                     pulls[i].fracture_elongation * 1e3, pulls[i].fracture_force / 1e3);
+    }
+}
+
+int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet, bool pin_only) {
+    ModelDocument doc = ModelDocument::load(model);
+    const ModelSpec spec = readModel(doc);
+    if (!pin_only) calibrateTyres(doc, spec, quiet);
+    calibratePin(doc, spec, quiet);
     doc.save(outfile.empty() ? model : outfile);
     return 0;
 }
@@ -131,11 +216,14 @@ int main(int argc, char** argv) {
     set->add_option("ASSIGNMENTS", assignments, "PATH=VALUE ...")->required();
     set->add_option("-o", outfile, "write to this file instead of editing in place");
 
+    bool pin_only = false;
     auto* calibrate = app.add_subcommand(
-        "calibrate", "write each tyre's static load-deflection curve, from its FE tyre, into the model (<load_point> rows)");
+        "calibrate", "write each tyre's static load-deflection curve, from its FE tyre, into the model (<load_point> rows), "
+                     "and the release element's from the FE pin (<pull_point>, <fracture_point> rows, pin_calibration)");
     calibrate->add_option("MODEL", model, "model file (.xml)")->required();
     calibrate->add_option("-o", outfile, "write to this file instead of editing in place");
     calibrate->add_flag("--quiet", quiet, "print nothing");
+    calibrate->add_flag("--pin-only", pin_only, "calibrate only the release element (the tyres' rows stay as they are)");
 
     std::string study;
     int jobs = 0;
@@ -161,7 +249,7 @@ int main(int argc, char** argv) {
 
     try {
         if (run->parsed()) return runCommand(model, out, sets, fidelity, quiet, vtk);
-        if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet);
+        if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet, pin_only);
         if (check->parsed()) {
             const ModelSpec spec = loadModel(model);
             std::cout << describeModel(spec);

@@ -16,6 +16,15 @@ void HoldbackForce::realizeTopology(State& s) const {
     history_ix_ = s.allocateAutoUpdateDiscreteVariable(
         sub, Stage::Dynamics, new Value<ReleaseElementHistory>(ReleaseElementHistory{}),
         Stage::Velocity);
+    held_ix_ = s.allocateDiscreteVariable(sub, Stage::Dynamics, new Value<HeldHoldbackLoad>(HeldHoldbackLoad{}));
+}
+
+const HeldHoldbackLoad& HoldbackForce::heldLoad(const State& s) const {
+    return Value<HeldHoldbackLoad>::downcast(s.getDiscreteVariable(forces_.getMySubsystemIndex(), held_ix_)).get();
+}
+
+void HoldbackForce::setHeldLoad(State& s, const HeldHoldbackLoad& load) const {
+    Value<HeldHoldbackLoad>::updDowncast(s.updDiscreteVariable(forces_.getMySubsystemIndex(), held_ix_)).upd() = load;
 }
 
 const HoldbackGeometry& HoldbackForce::geometry(const State& s) const {
@@ -49,13 +58,21 @@ HoldbackReport HoldbackForce::report(const State& s) const {
     const HoldbackGeometry& g = geometry(s);
     r.fitting_G = fittingLocation(s);
     r.work_in = z_.value(s, 0);
+    r.element.fracture_margin = -element_.params().fracture_strain;  // unloaded: as far from fracture as ε = 0
     if (!g.attached) return r;
     const Vec3 d = r.fitting_G - g.anchor_G;  // anchor → fitting
     const double L = d.norm();
     const UnitVec3 e(d);
     r.elongation = L - g.rest_length;
     r.elongation_rate = dot(piston_.findStationVelocityInGround(s, fitting_P_), Vec3(e));
-    r.element = element_.evaluate(r.elongation, s.getTime(), history(s));
+    const HeldHoldbackLoad& held = heldLoad(s);
+    if (held.active) {
+        r.element.force = held.force;
+        r.element.strain = held.strain;
+        r.element.fracture_margin = held.strain - element_.params().fracture_strain;
+    } else {
+        r.element = element_.evaluate(r.elongation, s.getTime(), history(s));
+    }
     r.force_on_fitting_G = -r.element.force * Vec3(e);  // tension pulls the fitting to the anchor
     return r;
 }
@@ -65,11 +82,12 @@ void HoldbackForce::calcForce(const State& s, Vector_<SpatialVec>& bodyForces, V
     const HoldbackReport r = report(s);
     piston_.applyForceToBodyPoint(s, fitting_P_, r.force_on_fitting_G, bodyForces);
     z_.deriv(s, 0) = r.element.force * r.elongation_rate;
-    // Commit the history for the end of this step (auto-update variable).
+    // Commit the history for the end of this step (auto-update variable);
+    // with the FE pin holding the load the lumped element's stays as it is.
     const SubsystemIndex sub = forces_.getMySubsystemIndex();
     auto& next = Value<ReleaseElementHistory>::updDowncast(
                      s.updDiscreteVarUpdateValue(sub, history_ix_)).upd();
-    next = element_.commit(history(s), r.element, s.getTime());
+    next = heldLoad(s).active ? history(s) : element_.commit(history(s), r.element, s.getTime());
     s.markDiscreteVarUpdateValueRealized(sub, history_ix_);
 }
 

@@ -36,12 +36,16 @@ catapult_test_suite(fe_unit_tests unit
   fe/test_hex8.cpp
   fe/test_membrane.cpp
   fe/test_mooney_rivlin.cpp
+  fe/test_pin_mesh.cpp
+  fe/test_plastic_hex8.cpp
   fe/test_tyre_mesh.cpp
   fe/test_vtk_writer.cpp
 )
 catapult_test_suite(fe_verification_tests verification
+  fe/test_fe_pin.cpp
   fe/test_fe_tyre.cpp
   fe/test_tyre_relation.cpp
+  test_pin_calibration.cpp
 )
 catapult_test_suite(verification_tests verification
   test_convergence.cpp

@@ -122,7 +122,7 @@ TEST(Cli, SetKeepsCommentsAndLayout) {
 
 TEST(Cli, BadOverrideWritesNothing) {
     const fs::path dir = scratch("no_run");
-    const Result r = run("run " + kModel + " --quiet --out " + dir.string() + " --set launch_bar@angle=45kg");
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() + " --set launch_bar@angle=45kg");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_FALSE(fs::exists(dir));
 }
@@ -131,7 +131,7 @@ TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
     // Nose tyres a tenth as stiff hold the hook-up but are pressed down to
     // their rims by the launch bar's pull after release.
     const fs::path dir = scratch("run_failed");
-    const Result r = run("run " + kModel + " --quiet --out " + dir.string() +
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() +
                          " --set \"gear[nose]/tyre@stiffness=0.25 MN/m\"");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("gear nose tyre"), std::string::npos) << r.output;
@@ -142,7 +142,7 @@ TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
 
 TEST(Cli, TyreOnItsRimAtHookupIsAnInputError) {
     const fs::path dir = scratch("on_rims");
-    const Result r = run("run " + kModel + " --quiet --out " + dir.string() +
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() +
                          " --set \"gear[nose]/tyre@stiffness=0.05 MN/m\"");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("pressed down to its rim in the tensioned hook-up"), std::string::npos) << r.output;
@@ -151,7 +151,7 @@ TEST(Cli, TyreOnItsRimAtHookupIsAnInputError) {
 
 TEST(Cli, UnassemblableLaunchBarAngleIsAnInputError) {
     const fs::path dir = scratch("no_assembly");
-    const Result r = run("run " + kModel + " --quiet --out " + dir.string() +
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() +
                          " --set launch_bar@pivot_z=0.1m --set launch_bar@angle=55deg");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("cannot be assembled"), std::string::npos) << r.output;
@@ -160,7 +160,7 @@ TEST(Cli, UnassemblableLaunchBarAngleIsAnInputError) {
 
 TEST(Cli, ShortRunWritesTheRunFolder) {
     const fs::path dir = scratch("short_run");
-    const Result r = run("run " + kModel + " --quiet --out " + dir.string() + " --set simulation@t_end=0.3s");
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() + " --set simulation@t_end=0.3s");
     ASSERT_EQ(r.status, 0) << r.output;
     for (const char* f : {"timeseries.csv", "summary.json", "model.xml"})
         EXPECT_TRUE(fs::exists(dir / f)) << f;

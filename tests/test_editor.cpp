@@ -48,7 +48,7 @@ TEST(ModelEditor, GetsEveryContractPathAsWritten) {
     EXPECT_EQ(doc.get("gear[main_right]/oleo@orifice_area"), "4.0e-4 m^2");
     EXPECT_EQ(doc.get("deck@wind_over_deck"), "0 kn");
     EXPECT_EQ(doc.get("simulation@t_end"), "5.0 s");
-    EXPECT_EQ(doc.get("simulation@fidelity"), "reduced");
+    EXPECT_EQ(doc.get("simulation@fidelity"), "full");
 }
 
 TEST(ModelEditor, PathSpellings) {
@@ -107,7 +107,7 @@ TEST(ModelEditor, SetOfEveryContractPathKeepsEverythingElse) {
         {"holdback/release_element@fracture_strain", "fracture_strain=\"0.30\"", "0.27"},
         {"deck@wind_over_deck", "wind_over_deck=\"0 kn\"", "15 kn"},
         {"simulation@t_end", "t_end=\"5.0 s\"", "4.5 s"},
-        {"simulation@fidelity", "fidelity=\"reduced\"", "full"},
+        {"simulation@fidelity", "fidelity=\"full\"", "reduced"},
     };
     for (const auto& e : edits) {
         doc.set(e.path, e.value);
@@ -125,7 +125,7 @@ TEST(ModelEditor, SetOfEveryContractPathKeepsEverythingElse) {
     const ModelSpec m = readModel(doc);
     EXPECT_DOUBLE_EQ(m.aircraft.mass, 21000.0);
     EXPECT_DOUBLE_EQ(m.holdback.element.fracture_strain, 0.27);
-    EXPECT_EQ(m.simulation.fidelity, Fidelity::Full);
+    EXPECT_EQ(m.simulation.fidelity, Fidelity::Reduced);
     EXPECT_DOUBLE_EQ(m.gear("main_left").oleo.orifice_area, 4.0e-4);
     EXPECT_DOUBLE_EQ(m.gear("main_right").oleo.orifice_area, 5.0e-4);
 }
@@ -262,6 +262,36 @@ TEST(ModelEditor, SetRowsRefusesRowsTheSchemaRejects) {
     const std::string before = doc.text();
     EXPECT_THROW(doc.setRows("gear[nose]/tyre", "load_point", {"deflection=\"20 mm\" load=\"-5 kN\"", "deflection=\"30 mm\" load=\"9 kN\""}),
                  InputError);
+    EXPECT_EQ(doc.text(), before);
+}
+
+}  // namespace
+}  // namespace catapult
+
+namespace catapult {
+namespace {
+
+// Rows valid only together (the release element's backbone and fracture
+// rows) are replaced in one edit, in the order given, before <fe_pin>.
+TEST(ModelEditor, SetRowsOfSeveralKindsAtOnce) {
+    ModelDocument doc = ModelDocument::load(std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml");
+    const std::string path = "holdback/release_element";
+    doc.setRows(path, {{"pull_point", {"elongation=\"0 mm\" force=\"0 kN\"", "elongation=\"0.5 mm\" force=\"100 kN\""}},
+                       {"fracture_point", {"fracture_strain=\"0.3\" elongation=\"0.4 mm\""}}});
+    const ModelSpec m = readModel(doc);
+    ASSERT_EQ(m.holdback.element.pull_force.size(), 2u);
+    EXPECT_DOUBLE_EQ(m.holdback.element.pull_force[1], 100e3);
+    ASSERT_EQ(m.holdback.element.fracture_elongation_row.size(), 1u);
+    const std::string& t = doc.text();
+    const std::size_t pull = t.find("<pull_point elongation=\"0.5 mm\""), frac = t.find("<fracture_point fracture_strain"),
+                      pin = t.find("<fe_pin ");
+    EXPECT_LT(pull, frac);
+    EXPECT_LT(frac, pin);
+    EXPECT_NE(t.find("<!-- Holdback: nose gear fitting"), std::string::npos) << "comments stay";
+    // Each kind alone is checked with the rest of the file: backbone rows
+    // without fracture rows are refused, and nothing changes.
+    const std::string before = doc.text();
+    EXPECT_THROW(doc.setRows(path, "fracture_point", {}), InputError);
     EXPECT_EQ(doc.text(), before);
 }
 

@@ -123,8 +123,48 @@ TEST(FeLaunch, MirrorImageTyresGiveTheLaunchOfIntegratingEveryTyre) {
         if (x.find("mirror") != std::string::npos) std::printf("[ figures  ] %s\n", x.c_str());
 }
 
-// The full launch (FE tyres) against the reduced one whose analytic tyres
-// follow the FE tyres' static curves (what `catapult calibrate` writes):
+// The holdback releases when the FE pin breaks: the release is the first
+// element's failure, inside the window the issue gives (0.15–0.5 s), at the
+// load the pin held then; a tougher pin (larger ε_m) holds on longer and to
+// a larger stretch: the release times grow over ε_m = 0.28, 0.30, 0.32.
+TEST(FePinLaunch, TheHoldbackReleasesWhenThePinBreaksLaterForATougherPin) {
+    std::vector<double> times, loads;
+    for (const char* eps : {"0.28", "0.30", "0.32"}) {
+        const ModelSpec spec = loadModel(kModel, {"simulation@fidelity=full", "simulation@t_end=0.37 s",
+                                                  std::string("holdback/release_element@fracture_strain=") + eps});
+        const LaunchResult r = runLaunch(spec);
+        ASSERT_TRUE(r.summary.at("release_time_s").has_value()) << eps;
+        const double t = *r.summary.at("release_time_s"), F = *r.summary.at("release_element_fracture_load_N");
+        bool failed = false;
+        for (const std::string& e : r.events)
+            failed = failed || e.find("release element (FE pin): first element failed") != std::string::npos;
+        EXPECT_TRUE(failed) << "the release is the pin's failure";
+        EXPECT_GT(t, 0.15);
+        EXPECT_LT(t, 0.5);
+        ASSERT_TRUE(r.summary.at("pin_separation_time_s").has_value()) << "the pin broke through";
+        EXPECT_GE(*r.summary.at("pin_separation_time_s"), t);
+        // After the pin has let go the holdback carries nothing.
+        const auto hb = r.series.column("holdback_force_N"), ts = r.series.column("t_s");
+        for (std::size_t i = 0; i < ts.size(); ++i)
+            if (ts[i] > *r.summary.at("pin_separation_time_s") + 0.005) EXPECT_EQ(hb[i], 0.0) << ts[i];
+        std::printf("[ figures  ] eps_m %s: release %.5f s holding %.1f kN (peak %.1f kN), broken through %.5f s, "
+                    "added mass %.1f kg then %.1f kg from necking on (%.4f s), pin %.2f s of wall, its energy "
+                    "residual %.1e\n",
+                    eps, t, F / 1e3, *r.summary.at("release_load_N") / 1e3, *r.summary.at("pin_separation_time_s"),
+                    *r.summary.at("pin_added_mass_kg"), *r.summary.at("pin_added_mass_necking_kg"),
+                    r.summary.at("pin_necking_time_s").value_or(-1.0), *r.summary.at("pin_wall_time_s"),
+                    *r.summary.at("pin_energy_residual"));
+        EXPECT_LT(*r.summary.at("pin_energy_residual"), 1e-3);
+        times.push_back(t);
+        loads.push_back(F);
+    }
+    EXPECT_LT(times[0], times[1]);
+    EXPECT_LT(times[1], times[2]);
+}
+
+// The full launch (FE tyres, FE pin) against the reduced one whose analytic
+// tyres follow the FE tyres' static curves (what `catapult calibrate`
+// writes) and whose release element follows the FE pin's pull:
 // through the stroke (separation near 2.75 s) and lift-off (3.0 s). The
 // issue's bounds: end speed within 1 %, peak gear loads within 10 %.
 TEST(FeLaunch, FullAndCalibratedReducedAgreeOnEndSpeedAndPeakGearLoads) {
@@ -155,8 +195,9 @@ TEST(FeLaunch, FullAndCalibratedReducedAgreeOnEndSpeedAndPeakGearLoads) {
     near("end_speed_mps", 0.01);
     near("max_nlg_force_N", 0.10);
     near("max_mlg_force_N", 0.10);
-    // The same lumped release element in both: the release follows the same
-    // holdback load build-up (to 1 %), and both lift off within 0.1 s.
+    // The FE pin in the full launch, the lumped element calibrated from it in
+    // the reduced one: the release follows the same holdback load build-up
+    // (to 1 %), and both lift off within 0.1 s.
     near("release_time_s", 0.01);
     EXPECT_NEAR(*f.summary.at("liftoff_time_s"), *r.summary.at("liftoff_time_s"), 0.1);
     EXPECT_LT(*f.summary.at("energy_residual"), 1e-3) << "the full launch closes its energy books";

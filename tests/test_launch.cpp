@@ -44,16 +44,19 @@ protected:
 ModelSpec* DefaultLaunch::spec_ = nullptr;
 LaunchResult* DefaultLaunch::result_ = nullptr;
 
-TEST_F(DefaultLaunch, ReleaseLoadIsTheElementsOwnFractureLoad) {
-    const auto& e = spec_->holdback.element;
-    // σ(ε_m)·A of the neck on its monotonic hardening curve.
-    const double sigma = std::min(e.E * (e.yield + e.hardening * e.fracture_strain) / (e.E + e.hardening),
-                                  e.ultimate);
-    const double fracture = sigma * e.neck_area;
-    EXPECT_NEAR(key("release_load_N"), fracture, 0.05 * fracture);  // 5 %: issue bound
-    // The witness ends a step exactly at ε_m and the peak is taken at every
-    // step, so the load is σ(ε_m)·A to the integrator's accuracy.
-    EXPECT_NEAR(key("release_load_N"), fracture, 1e-3 * fracture);
+TEST_F(DefaultLaunch, ReleaseLoadIsTheElementsOwnPeakLoad) {
+    const ReleaseElement el(spec_->holdback.element);
+    // The default model's element is calibrated from the FE pin (its pull
+    // rows): the holdback's largest load is the pin's peak on its backbone
+    // (which comes before the fracture, once the neck softens); with the
+    // bilinear law it would be σ(ε_m)·A of the neck, its fracture load.
+    ASSERT_TRUE(el.calibrated()) << "the default model carries <pull_point> rows (catapult calibrate)";
+    const double peak = el.peakForce();
+    EXPECT_GT(peak, el.fractureForce());
+    EXPECT_NEAR(key("release_load_N"), peak, 0.05 * peak);  // 5 %: issue bound
+    // The load is taken at every step and the backbone's peak is a row the
+    // steps pass within a small fraction of a step's load change.
+    EXPECT_NEAR(key("release_load_N"), peak, 1e-3 * peak);
     EXPECT_GT(key("release_time_s"), 0.0);
 }
 

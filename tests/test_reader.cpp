@@ -197,7 +197,7 @@ TEST(ReadModel, DefaultModelMatchesTheReferenceSheet) {
     EXPECT_DOUBLE_EQ(m.simulation.output_interval, 1e-3);
     EXPECT_DOUBLE_EQ(m.simulation.accuracy, 1e-5);
     EXPECT_DOUBLE_EQ(m.simulation.max_step, 5e-3);
-    EXPECT_EQ(m.simulation.fidelity, Fidelity::Reduced);
+    EXPECT_EQ(m.simulation.fidelity, Fidelity::Full);  // the default run is full fidelity
 }
 
 TEST(ReadModel, GearLookupByName) {
@@ -436,7 +436,7 @@ TEST(ReadModelErrors, IntegerChoiceAndText) {
         expectInputError(t, lineOf(t, "wheels=\"2.5\""), {"attribute 'wheels': '2.5' is not a whole number"});
     }
     {
-        const std::string t = replaced(base, "fidelity=\"reduced\"", "fidelity=\"ful\"");
+        const std::string t = replaced(base, "fidelity=\"full\"", "fidelity=\"ful\"");
         expectInputError(t, lineOf(t, "fidelity=\"ful\""), {"<simulation> attribute 'fidelity'", "did you mean 'full'?"});
     }
     {
@@ -543,6 +543,54 @@ TEST(ReadModel, ACalibratedCurveCountsFromItsLoadRadiusWhileTheMeshKeepsTheOuter
     EXPECT_DOUBLE_EQ(m.gear("nose").tyre.outer_radius, 0.2878);  // the analytic tyre's unloaded radius
     EXPECT_DOUBLE_EQ(m.gear("nose").fe_tyre.mesh_outer_radius, 0.279);  // the FE mesh's, as written
     EXPECT_DOUBLE_EQ(m.gear("main_left").tyre.outer_radius, 0.381);     // no load_radius: unchanged
+}
+
+}  // namespace
+}  // namespace catapult
+
+namespace catapult {
+namespace {
+
+// The FE pin's bad input (issue: a neck wider than the bar, a fracture strain
+// outside (0, 1], a yield above the ultimate strength, a mesh too coarse to
+// resolve the neck): an InputError at the attribute's line, naming the
+// element, the attribute and what is allowed, whatever the fidelity.
+TEST(ReadModelErrors, BadBreakingPin) {
+    const std::string base = defaultText();
+    {
+        const std::string t = replaced(base, "bar_diameter=\"32 mm\"", "bar_diameter=\"18 mm\"");
+        expectInputError(t, lineOf(t, "neck_diameter=\"20 mm\""),
+                         {"<release_element>", "neck_diameter = 0.02 m is not < bar_diameter (0.018 m)"});
+    }
+    for (const char* bad : {"0", "1.2", "-0.1"}) {
+        const std::string t = replaced(base, "fracture_strain=\"0.30\"", std::string("fracture_strain=\"") + bad + "\"");
+        expectInputError(t, lineOf(t, std::string("fracture_strain=\"") + bad),
+                         {"<release_element> attribute 'fracture_strain'", "(0, 1]"});
+    }
+    {
+        const std::string t = replaced(base, "yield=\"450 MPa\" ultimate=\"585 MPa\"", "yield=\"600 MPa\" ultimate=\"585 MPa\"");
+        expectInputError(t, lineOf(t, "ultimate=\"585 MPa\""), {"<release_element>", "ultimate", "must be >= yield"});
+    }
+    {
+        // Equal strengths leave no hardening for the tensile test's peak.
+        const std::string t = replaced(base, "yield=\"450 MPa\" ultimate=\"585 MPa\"", "yield=\"585 MPa\" ultimate=\"585 MPa\"");
+        expectInputError(t, lineOf(t, "ultimate=\"585 MPa\""), {"<release_element>", "ultimate = 5.85e+08 is not > the yield strength"});
+    }
+    {
+        // A 60 mm neck in 4 elements: 15 mm each, coarser than half its 20 mm diameter.
+        std::string t = replaced(base, "neck_length=\"25 mm\"", "neck_length=\"60 mm\"");
+        t = replaced(t, "along_neck=\"8\"", "along_neck=\"4\"");
+        expectInputError(t, lineOf(t, "along_neck=\"4\""),
+                         {"<fe_pin>", "along_neck = 4 gives 15 mm elements along the neck", "raise along_neck"});
+    }
+    {
+        const std::string t = replaced(base, "uniform_strain=\"0.12\"", "uniform_strain=\"0.6\"");
+        expectInputError(t, lineOf(t, "uniform_strain=\"0.6\""), {"<release_element>", "uniform_strain = 0.6", "(0, 1]"});
+    }
+    {
+        const std::string t = replaced(base, "core=\"2\"", "core=\"1\"");
+        expectInputError(t, lineOf(t, "core=\"1\""), {"<fe_pin> attribute 'core'", "is not in [2, 50]"});
+    }
 }
 
 }  // namespace

@@ -7,12 +7,18 @@
 // On monotonic loading from a virgin bar the neck follows
 //   σ(ε) = E·(σ_y + H·ε)/(E + H)   for ε ≥ σ_y/E (below the cap),
 // from σ = σ_y + H·ε_p and ε = ε_p + σ/E.
+// The calibrated mode (rows of a backbone F_b(u) and fracture elongations
+// u_f(ε_m)) against a hand-made backbone: the series law d = u + F/k_bar on
+// each straight piece, elastic unloading from u_max with the initial slope,
+// fracture at the interpolated u_f, tension only, the same removal.
 #include "subsystems/release_element.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace catapult {
 namespace {
@@ -285,6 +291,215 @@ TEST(ReleaseElement, SlackHoldbackCarriesNothing) {
     ASSERT_GT(h.plastic_strain, 0.04);
     const ReleaseElementState s = el.evaluate(0.5 * Ln * h.plastic_strain, 0.2, h);
     EXPECT_EQ(s.force, 0.0);
+}
+
+// --- Calibrated mode -------------------------------------------------------
+//
+// The backbone (0, 0), (0.5 mm, 100 kN), (2.5 mm, 140 kN): initial slope
+// k_0 = 200 kN/mm, then s = 20 kN/mm (and on past the last row); the bar
+// k_bar = 100 kN/mm. Fracture rows ε_m 0.2 → u_f 1.0 mm, 0.4 → 2.0 mm, so at
+// ε_m = 0.3 the pin breaks at u_f = 1.5 mm under F_b = 100 + 20·1.0 = 120 kN.
+constexpr double K0 = 2.0e8, S1 = 2.0e7;  // N/m
+
+ReleaseElementParams calibratedParams(double eps_m = 0.3) {
+    ReleaseElementParams p;
+    p.pull_elongation = {0.0, 0.5e-3, 2.5e-3};
+    p.pull_force = {0.0, 100e3, 140e3};
+    p.fracture_strain_row = {0.2, 0.4};
+    p.fracture_elongation_row = {1.0e-3, 2.0e-3};
+    p.fracture_strain = eps_m;
+    return p;
+}
+
+// The series law on the hardening segment, by hand:
+// d = u + (100 kN + S1·(u − 0.5 mm))/k_bar  ⇒  u = (d − (100 kN − S1·0.5 mm)/k_bar)/(1 + S1/k_bar).
+double handSegmentU(double d) { return (d - (100e3 - S1 * 0.5e-3) / KBAR) / (1.0 + S1 / KBAR); }
+double handSegmentF(double u) { return 100e3 + S1 * (u - 0.5e-3); }
+
+TEST(CalibratedReleaseElement, ElasticPieceIsTheSeriesOfTheInitialSlopeAndTheBar) {
+    const ReleaseElement el{calibratedParams()};
+    ASSERT_TRUE(el.calibrated());
+    for (double d : {0.3e-3, 0.9e-3, 1.4e-3}) {  // up to the first row's d = 0.5 mm + 1 mm
+        const ReleaseElementState s = el.evaluate(d, 0.0, {});
+        const double F = K0 * d / (1.0 + K0 / KBAR);  // d = F/k_0 + F/k_bar
+        EXPECT_NEAR(s.force, F, tol(F)) << "d = " << d;
+        EXPECT_NEAR(s.elongation, F / K0, tol(F / K0)) << "d = " << d;
+        EXPECT_NEAR(s.strain, F / K0 / Ln, tol(F / K0 / Ln)) << "strain is u/L_n";
+        const double U = 0.5 * F * F / KBAR + 0.5 * F * F / K0;
+        EXPECT_NEAR(s.elastic_energy, U, tol(U));
+    }
+}
+
+TEST(CalibratedReleaseElement, HardeningPieceSolvesTheSeriesLawExactly) {
+    const ReleaseElement el{calibratedParams(0.4)};  // u_f = 2 mm: no fracture in the way
+    for (double d : {1.6e-3, 2.5e-3, 3.1e-3}) {
+        const ReleaseElementState s = el.evaluate(d, 0.0, {});
+        const double u = handSegmentU(d);
+        EXPECT_NEAR(s.elongation, u, tol(u)) << "d = " << d;
+        EXPECT_NEAR(s.force, handSegmentF(u), tol(handSegmentF(u))) << "d = " << d;
+        EXPECT_NEAR(s.elongation + s.force / KBAR, d, tol(d)) << "the series law holds";
+    }
+    // d = 2.5 mm: 1.2·u = 1.6 mm, u = 4/3 mm, F = 116.67 kN (hand arithmetic).
+    EXPECT_NEAR(el.evaluate(2.5e-3, 0.0, {}).force, 116666.6667, 1e-3);
+    // Past the last row the last segment goes on: at d = 5 mm, u = 3.5/1.2 mm.
+    const ReleaseElementState far = el.evaluate(5.0e-3, 0.0, {});
+    EXPECT_NEAR(far.elongation, handSegmentU(5.0e-3), tol(5e-3));
+    EXPECT_GT(far.elongation, 2.5e-3);
+}
+
+TEST(CalibratedReleaseElement, UnloadsAndReloadsElasticallyWithTheInitialSlopeFromTheLargestElongation) {
+    const ReleaseElement el{calibratedParams(0.4)};
+    ReleaseElementHistory h;
+    const double d1 = 2.5e-3;
+    const ReleaseElementState s1 = el.evaluate(d1, 0.1, h);
+    h = el.commit(h, s1, 0.1);
+    const double u_max = 4.0e-3 / 3.0, F_top = handSegmentF(u_max);
+    EXPECT_NEAR(h.max_elongation, u_max, tol(u_max));
+    const double u_p = u_max - F_top / K0;  // the set: 0.75 mm
+    EXPECT_NEAR(u_p, 0.75e-3, 1e-12);
+    // d = 1.5 mm: d = u + K0·(u − u_p)/k_bar ⇒ u = (d + 2·u_p)/3 = 1 mm, F = 50 kN.
+    const ReleaseElementState s2 = el.evaluate(1.5e-3, 0.2, h);
+    EXPECT_NEAR(s2.elongation, 1.0e-3, tol(1e-3));
+    EXPECT_NEAR(s2.force, 50e3, tol(50e3));
+    EXPECT_NEAR(s2.plastic_strain, u_p / Ln, tol(u_p / Ln));
+    EXPECT_NEAR(s2.elastic_energy, 0.5 * 50e3 * 50e3 * (1 / KBAR + 1 / K0), tol(1.0));
+    // Reloading to d1 comes back to the same point, beyond it the backbone again.
+    EXPECT_NEAR(el.evaluate(d1, 0.3, h).force, s1.force, tol(s1.force));
+    const double u3 = handSegmentU(3.0e-3);  // 1.75 mm, 125 kN
+    EXPECT_NEAR(el.evaluate(3.0e-3, 0.3, h).force, handSegmentF(u3), tol(handSegmentF(u3)));
+    // A committed unloading does not lower u_max.
+    EXPECT_NEAR(el.commit(h, s2, 0.2).max_elongation, u_max, tol(u_max));
+}
+
+TEST(CalibratedReleaseElement, TensionOnly) {
+    const ReleaseElement el{calibratedParams(0.4)};
+    for (double d : {-1.0e-3, -1.0e-9, 0.0}) {
+        const ReleaseElementState s = el.evaluate(d, 0.0, {});
+        EXPECT_EQ(s.force, 0.0) << "d = " << d;
+        EXPECT_EQ(s.elastic_energy, 0.0) << "d = " << d;
+    }
+    // Stretched to u_max = 4/3 mm the pin keeps its 0.75 mm set: shorter, the holdback is slack.
+    ReleaseElementHistory h = el.commit({}, el.evaluate(2.5e-3, 0.1, {}), 0.1);
+    for (double d : {0.74e-3, 0.5e-3, -1e-3}) {
+        const ReleaseElementState s = el.evaluate(d, 0.2, h);
+        EXPECT_EQ(s.force, 0.0) << "d = " << d;
+        EXPECT_NEAR(s.elongation, 0.75e-3, 1e-12) << "the pin keeps its set";
+    }
+    EXPECT_GT(el.evaluate(0.76e-3, 0.2, h).force, 0.0);
+}
+
+TEST(CalibratedReleaseElement, FracturesAtTheElongationInterpolatedInTheFractureRows) {
+    const ReleaseElement el{calibratedParams(0.3)};
+    // u_f(0.3) = 1.0 + (2.0 − 1.0)·(0.3 − 0.2)/(0.4 − 0.2) = 1.5 mm, F_f = 120 kN,
+    // d_f = 1.5 mm + 120 kN/k_bar = 2.7 mm.
+    EXPECT_NEAR(el.fracturePinElongation(), 1.5e-3, tol(1.5e-3));
+    EXPECT_NEAR(el.fractureForce(), 120e3, tol(120e3));
+    EXPECT_NEAR(el.fractureElongation(), 2.7e-3, tol(2.7e-3));
+    EXPECT_NEAR(el.peakForce(), 120e3, tol(120e3));  // still rising at u_f
+    EXPECT_NEAR(el.peakElongation(), el.fractureElongation(), tol(2.7e-3));
+    EXPECT_NEAR(el.monotonicStress(1.5e-3 / Ln), 120e3 / A, tol(120e3 / A));
+    // The margin (u − u_f)/u_f·ε_m: −ε_m unloaded, 0 at d_f.
+    EXPECT_NEAR(el.evaluate(0.0, 0.0, {}).fracture_margin, -0.3, 1e-12);
+    const ReleaseElementState at = el.evaluate(2.7e-3, 0.0, {});
+    EXPECT_NEAR(at.fracture_margin, 0.0, 1e-12);
+    EXPECT_NEAR(at.force, 120e3, tol(120e3));
+    // Just short of d_f (1e-6 relative) it holds, a hair past it breaks.
+    EXPECT_LT(el.commit({}, el.evaluate(2.7e-3 * (1 - 1e-6), 0.3, {}), 0.3).failure_time, 0.0);
+    EXPECT_EQ(el.commit({}, el.evaluate(2.7e-3 * (1 + 1e-12), 0.3, {}), 0.3).failure_time, 0.3);
+    // Each row's own ε_m gives its own u_f; a single row serves that ε_m only.
+    EXPECT_NEAR(ReleaseElement{calibratedParams(0.2)}.fracturePinElongation(), 1.0e-3, tol(1e-3));
+    EXPECT_NEAR(ReleaseElement{calibratedParams(0.4)}.fracturePinElongation(), 2.0e-3, tol(2e-3));
+    ReleaseElementParams one = calibratedParams(0.25);
+    one.fracture_strain_row = {0.25};
+    one.fracture_elongation_row = {1.2e-3};
+    EXPECT_NEAR(ReleaseElement{one}.fracturePinElongation(), 1.2e-3, tol(1.2e-3));
+}
+
+TEST(CalibratedReleaseElement, BrokenElementLetsGoOverTheRemovalTime) {
+    const ReleaseElement el{calibratedParams(0.3)};
+    ReleaseElementHistory h;
+    const double dd = 2.7e-3 / 100.5;  // step 101 passes d_f
+    int failed_at = -1;
+    double d_fail = 0, F_fail = 0;
+    for (int i = 1; i <= 120 && failed_at < 0; ++i) {
+        const ReleaseElementState s = el.evaluate(i * dd, i * 1e-4, h);
+        EXPECT_EQ(s.damage, 0.0);
+        h = el.commit(h, s, i * 1e-4);
+        if (h.failure_time >= 0) failed_at = i, d_fail = i * dd, F_fail = s.force;
+    }
+    ASSERT_EQ(failed_at, 101);
+    EXPECT_NEAR(F_fail, handSegmentF(handSegmentU(d_fail)), tol(F_fail));
+    const double tf = h.failure_time;
+    for (double frac : {0.0, 0.25, 0.5, 0.75}) {
+        const ReleaseElementState s = el.evaluate(d_fail, tf + frac * TR, h);
+        EXPECT_NEAR(s.damage, frac, 1e-9);
+        EXPECT_NEAR(s.force, (1 - frac) * F_fail, tol(F_fail)) << frac;
+    }
+    for (double d : {0.5 * d_fail, d_fail, 2 * d_fail}) EXPECT_EQ(el.evaluate(d, tf + TR, h).force, 0.0);
+}
+
+TEST(CalibratedReleaseElement, FallingBackboneShallowerThanTheBarIsFollowedAndSteeperIsRefused) {
+    ReleaseElementParams p = calibratedParams(0.3);
+    p.pull_force = {0.0, 100e3, 60e3};  // after the peak at 0.5 mm: −20 kN/mm, the bar 100 kN/mm
+    p.fracture_elongation_row = {1.0e-3, 2.0e-3};
+    const ReleaseElement el{p};
+    // d = u + (100 kN − 20 kN/mm·(u − 0.5 mm))/k_bar ⇒ 0.8·u = d − 1.1 mm.
+    for (double d : {1.6e-3, 2.3e-3}) {
+        const double u = (d - 1.1e-3) / 0.8;
+        const ReleaseElementState s = el.evaluate(d, 0, {});
+        EXPECT_NEAR(s.elongation, u, tol(u)) << d;
+        EXPECT_NEAR(s.force, 100e3 - 2e7 * (u - 0.5e-3), tol(1e5)) << d;
+    }
+    EXPECT_NEAR(el.peakForce(), 100e3, tol(1e5));  // the peak comes before the fracture
+    EXPECT_NEAR(el.peakElongation(), 0.5e-3 + 100e3 / KBAR, tol(1.5e-3));
+    EXPECT_NEAR(el.fractureForce(), 80e3, tol(8e4));
+    // −125 kN/mm, steeper than the bar's 100 kN/mm: d = u + F/k_bar would fold back.
+    p.pull_elongation = {0.0, 0.5e-3, 0.9e-3};
+    p.pull_force = {0.0, 100e3, 50e3};
+    try {
+        ReleaseElement bad{p};
+        FAIL() << "a backbone falling faster than the bar was accepted";
+    } catch (const std::invalid_argument& e) {
+        EXPECT_NE(std::string(e.what()).find("snap through"), std::string::npos) << e.what();
+    }
+}
+
+TEST(CalibratedReleaseElement, RefusesAFractureStrainOutsideItsRowsAndBadRows) {
+    auto refused = [](const ReleaseElementParams& p, const std::string& mention) {
+        try {
+            ReleaseElement el{p};
+            ADD_FAILURE() << "accepted; expected an error mentioning '" << mention << "'";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find(mention), std::string::npos) << e.what();
+        }
+    };
+    refused(calibratedParams(0.45), "outside the fracture rows");
+    refused(calibratedParams(0.15), "outside the fracture rows");
+    ReleaseElementParams p = calibratedParams();
+    p.pull_elongation = {1e-4, 0.5e-3, 2.5e-3};
+    refused(p, "first pull row");
+    p = calibratedParams();
+    p.pull_elongation = {0.0, 0.5e-3, 0.5e-3};
+    refused(p, "is not >");
+    p = calibratedParams();
+    p.fracture_strain_row.clear();
+    p.fracture_elongation_row.clear();
+    refused(p, "fracture row");
+    p = calibratedParams();
+    p.pull_elongation.clear();
+    p.pull_force.clear();
+    refused(p, "pull rows");
+}
+
+TEST(CalibratedReleaseElement, WithoutRowsTheBilinearLawIsUnchanged) {
+    const ReleaseElement el{ReleaseElementParams{}};
+    EXPECT_FALSE(el.calibrated());
+    const double d = handElongation(0.2);
+    const ReleaseElementState s = el.evaluate(d, 0.0, {});
+    EXPECT_NEAR(s.fracture_margin, 0.2 - EM, tol(EM));
+    EXPECT_NEAR(s.elongation, Ln * 0.2, tol(Ln * 0.2));
+    EXPECT_NEAR(el.peakForce(), el.fractureForce(), tol(el.fractureForce()));
+    EXPECT_NEAR(el.fracturePinElongation(), EM * Ln, tol(EM * Ln));
 }
 
 }  // namespace

@@ -125,11 +125,64 @@
   <launch_bar angle="35 deg" length="0.90 m" mass="40 kg" pivot_x="0.25 m" pivot_z="0.75 m"/>
 
   <!-- Holdback: nose gear fitting to a deck anchor; the release element is the necked
-       breaking pin, steel by default (yield S: seed; rest A). -->
+       breaking pin, steel by default (yield S: seed; rest A). The seed's Table 1 material is
+       material="seed_replica" (2700 kg/m^3, 70 GPa, nu 0.3, yield 450 MPa; the rest as the steel):
+       data/models/uav20t_seed_replica.xml. Yield and ultimate are a tensile test's (engineering)
+       strengths; uniform_strain is the plastic strain at its largest load (A: a normalised medium
+       carbon steel). Damage (A): from an equivalent strain of 0.20 to D = 0.20 at fracture.
+       <fe_pin>: the FE pin of the full-fidelity run (mesh chosen by measured cost and convergence,
+       see subsystems/fe/fe_pin.h; mass scaling to 10 us while tensioning, 2 us from necking on).
+       The reduced model's lumped element is the FE pin's image: <pull_point> rows are the pin's own
+       pull against its elongation in a slow pull (the bar excluded), <fracture_point> rows its
+       elongation at the first element failure for several fracture strains; `catapult calibrate
+       --pin-only` writes them for the pin pin_calibration names (a run with rows of another pin, or
+       an eps_m outside them, pulls the FE pin itself first). -->
   <holdback fitting_x="-0.20 m" fitting_z="0.45 m" length="1.2 m" bar_stiffness="1.0e8 N/m">
     <release_element material="steel" neck_diameter="20 mm" neck_length="25 mm"
                      density="7850 kg/m^3" E="205 GPa" nu="0.29" yield="450 MPa" ultimate="585 MPa"
-                     hardening="450 MPa" fracture_strain="0.30" removal_time="1 ms"/>
+                     hardening="450 MPa" uniform_strain="0.12" damage_onset="0.20" damage_at_fracture="0.20"
+                     fracture_strain="0.30" removal_time="1 ms" pin_calibration="28f59e8853757737">
+      <pull_point elongation="0.0000 mm" force="0.000 kN"/>
+      <pull_point elongation="0.1180 mm" force="138.602 kN"/>
+      <pull_point elongation="0.1228 mm" force="143.717 kN"/>
+      <pull_point elongation="0.1248 mm" force="145.305 kN"/>
+      <pull_point elongation="0.1272 mm" force="146.667 kN"/>
+      <pull_point elongation="0.1313 mm" force="148.455 kN"/>
+      <pull_point elongation="0.1365 mm" force="150.140 kN"/>
+      <pull_point elongation="0.1499 mm" force="153.200 kN"/>
+      <pull_point elongation="0.1677 mm" force="156.017 kN"/>
+      <pull_point elongation="0.1911 mm" force="158.683 kN"/>
+      <pull_point elongation="0.2186 mm" force="161.128 kN"/>
+      <pull_point elongation="0.2508 mm" force="163.320 kN"/>
+      <pull_point elongation="0.2881 mm" force="165.384 kN"/>
+      <pull_point elongation="0.3338 mm" force="167.420 kN"/>
+      <pull_point elongation="0.3919 mm" force="169.611 kN"/>
+      <pull_point elongation="0.4699 mm" force="172.009 kN"/>
+      <pull_point elongation="0.6302 mm" force="175.782 kN"/>
+      <pull_point elongation="0.8494 mm" force="179.463 kN"/>
+      <pull_point elongation="1.0996 mm" force="182.435 kN"/>
+      <pull_point elongation="1.4001 mm" force="184.986 kN"/>
+      <pull_point elongation="1.7039 mm" force="186.810 kN"/>
+      <pull_point elongation="2.0556 mm" force="188.235 kN"/>
+      <pull_point elongation="2.4319 mm" force="189.212 kN"/>
+      <pull_point elongation="3.0799 mm" force="189.809 kN"/>
+      <pull_point elongation="3.2671 mm" force="189.291 kN"/>
+      <pull_point elongation="3.4710 mm" force="188.296 kN"/>
+      <pull_point elongation="3.6513 mm" force="186.067 kN"/>
+      <pull_point elongation="3.8590 mm" force="182.899 kN"/>
+      <pull_point elongation="4.0585 mm" force="179.153 kN"/>
+      <pull_point elongation="4.2309 mm" force="174.932 kN"/>
+      <pull_point elongation="4.4798 mm" force="172.616 kN"/>
+      <pull_point elongation="4.7338 mm" force="170.617 kN"/>
+      <fracture_point fracture_strain="0.26" elongation="3.7304 mm"/>
+      <fracture_point fracture_strain="0.28" elongation="3.9780 mm"/>
+      <fracture_point fracture_strain="0.3" elongation="4.2309 mm"/>
+      <fracture_point fracture_strain="0.32" elongation="4.4798 mm"/>
+      <fracture_point fracture_strain="0.34" elongation="4.7338 mm"/>
+      <fe_pin bar_diameter="32 mm" transition_length="12 mm" shank_length="16 mm" section="quarter"
+              core="2" ring="1" along_neck="8" along_transition="3" along_shank="2"
+              time_step="10 us" necking_time_step="2 us" regularisation_length="5 mm"/>
+    </release_element>
   </holdback>
 
   <!-- EMALS-like catapult (S: stroke, track, voltage; A: motor constants). -->
@@ -142,5 +195,5 @@
 
   <deck wind_over_deck="0 kn" bow_x="110 m" bow_radius="2 m"/>
 
-  <simulation t_end="5.0 s" output_interval="1 ms" accuracy="1e-5" max_step="5 ms" fidelity="reduced"/>
+  <simulation t_end="5.0 s" output_interval="1 ms" accuracy="1e-5" max_step="5 ms" fidelity="full"/>
 </catapult_model>
