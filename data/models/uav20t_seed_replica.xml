@@ -141,44 +141,44 @@
     <release_element material="seed_replica" neck_diameter="20 mm" neck_length="25 mm"
                      density="2700 kg/m^3" E="70 GPa" nu="0.3" yield="450 MPa" ultimate="585 MPa"
                      hardening="450 MPa" uniform_strain="0.12" damage_onset="0.20" damage_at_fracture="0.20"
-                     fracture_strain="0.30" removal_time="1 ms" pin_calibration="28f59e8853757737">
+                     fracture_strain="0.30" removal_time="1 ms" pin_calibration="9bb8b132a582fa72">
       <pull_point elongation="0.0000 mm" force="0.000 kN"/>
-      <pull_point elongation="0.1180 mm" force="138.602 kN"/>
-      <pull_point elongation="0.1228 mm" force="143.717 kN"/>
-      <pull_point elongation="0.1248 mm" force="145.305 kN"/>
-      <pull_point elongation="0.1272 mm" force="146.667 kN"/>
-      <pull_point elongation="0.1313 mm" force="148.455 kN"/>
-      <pull_point elongation="0.1365 mm" force="150.140 kN"/>
-      <pull_point elongation="0.1499 mm" force="153.200 kN"/>
-      <pull_point elongation="0.1677 mm" force="156.017 kN"/>
-      <pull_point elongation="0.1911 mm" force="158.683 kN"/>
-      <pull_point elongation="0.2186 mm" force="161.128 kN"/>
-      <pull_point elongation="0.2508 mm" force="163.320 kN"/>
-      <pull_point elongation="0.2881 mm" force="165.384 kN"/>
-      <pull_point elongation="0.3338 mm" force="167.420 kN"/>
-      <pull_point elongation="0.3919 mm" force="169.611 kN"/>
-      <pull_point elongation="0.4699 mm" force="172.009 kN"/>
-      <pull_point elongation="0.6302 mm" force="175.782 kN"/>
-      <pull_point elongation="0.8494 mm" force="179.463 kN"/>
-      <pull_point elongation="1.0996 mm" force="182.435 kN"/>
-      <pull_point elongation="1.4001 mm" force="184.986 kN"/>
-      <pull_point elongation="1.7039 mm" force="186.810 kN"/>
-      <pull_point elongation="2.0556 mm" force="188.235 kN"/>
-      <pull_point elongation="2.4319 mm" force="189.212 kN"/>
-      <pull_point elongation="3.0799 mm" force="189.809 kN"/>
-      <pull_point elongation="3.2671 mm" force="189.291 kN"/>
-      <pull_point elongation="3.4710 mm" force="188.296 kN"/>
-      <pull_point elongation="3.6513 mm" force="186.067 kN"/>
-      <pull_point elongation="3.8590 mm" force="182.899 kN"/>
-      <pull_point elongation="4.0585 mm" force="179.153 kN"/>
-      <pull_point elongation="4.2309 mm" force="174.932 kN"/>
-      <pull_point elongation="4.4798 mm" force="172.616 kN"/>
-      <pull_point elongation="4.7338 mm" force="170.617 kN"/>
-      <fracture_point fracture_strain="0.26" elongation="3.7304 mm"/>
-      <fracture_point fracture_strain="0.28" elongation="3.9780 mm"/>
-      <fracture_point fracture_strain="0.3" elongation="4.2309 mm"/>
-      <fracture_point fracture_strain="0.32" elongation="4.4798 mm"/>
-      <fracture_point fracture_strain="0.34" elongation="4.7338 mm"/>
+      <pull_point elongation="0.1699 mm" force="68.206 kN"/>
+      <pull_point elongation="0.3396 mm" force="135.838 kN"/>
+      <pull_point elongation="0.3573 mm" force="142.673 kN"/>
+      <pull_point elongation="0.3673 mm" force="145.868 kN"/>
+      <pull_point elongation="0.3811 mm" force="149.083 kN"/>
+      <pull_point elongation="0.3991 mm" force="152.088 kN"/>
+      <pull_point elongation="0.4212 mm" force="154.878 kN"/>
+      <pull_point elongation="0.4474 mm" force="157.454 kN"/>
+      <pull_point elongation="0.4789 mm" force="159.913 kN"/>
+      <pull_point elongation="0.5168 mm" force="162.323 kN"/>
+      <pull_point elongation="0.5588 mm" force="164.519 kN"/>
+      <pull_point elongation="0.6047 mm" force="166.527 kN"/>
+      <pull_point elongation="0.6664 mm" force="168.762 kN"/>
+      <pull_point elongation="0.7357 mm" force="170.833 kN"/>
+      <pull_point elongation="0.8998 mm" force="174.624 kN"/>
+      <pull_point elongation="1.1054 mm" force="178.061 kN"/>
+      <pull_point elongation="1.3352 mm" force="180.882 kN"/>
+      <pull_point elongation="1.6105 mm" force="183.350 kN"/>
+      <pull_point elongation="1.9018 mm" force="185.222 kN"/>
+      <pull_point elongation="2.2485 mm" force="186.753 kN"/>
+      <pull_point elongation="2.6143 mm" force="187.768 kN"/>
+      <pull_point elongation="3.0064 mm" force="188.357 kN"/>
+      <pull_point elongation="3.2919 mm" force="188.408 kN"/>
+      <pull_point elongation="3.4636 mm" force="187.839 kN"/>
+      <pull_point elongation="3.6584 mm" force="186.760 kN"/>
+      <pull_point elongation="3.8089 mm" force="184.709 kN"/>
+      <pull_point elongation="4.0155 mm" force="181.245 kN"/>
+      <pull_point elongation="4.2302 mm" force="176.777 kN"/>
+      <pull_point elongation="4.3248 mm" force="174.322 kN"/>
+      <pull_point elongation="4.5662 mm" force="171.667 kN"/>
+      <pull_point elongation="4.8045 mm" force="169.559 kN"/>
+      <fracture_point fracture_strain="0.26" elongation="3.8513 mm"/>
+      <fracture_point fracture_strain="0.28" elongation="4.0852 mm"/>
+      <fracture_point fracture_strain="0.3" elongation="4.3248 mm"/>
+      <fracture_point fracture_strain="0.32" elongation="4.5662 mm"/>
+      <fracture_point fracture_strain="0.34" elongation="4.8045 mm"/>
       <fe_pin bar_diameter="32 mm" transition_length="12 mm" shank_length="16 mm" section="quarter"
               core="2" ring="1" along_neck="8" along_transition="3" along_shank="2"
               time_step="10 us" necking_time_step="2 us" regularisation_length="5 mm"/>
