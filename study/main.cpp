@@ -66,10 +66,15 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
             const auto it = r.summary.find(k);
             return (it == r.summary.end() || !it->second) ? std::string("null") : fmt::format("{:.6g}", *it->second);
         };
-        std::cout << "  release " << v("release_time_s") << " s at " << v("release_load_N")
-                  << " N; stroke end " << v("stroke_end_time_s") << " s; end speed " << v("end_speed_mps")
+        std::cout << "  release " << v("release_time_s") << " s holding " << v("release_element_fracture_load_N")
+                  << " N (holdback peak " << v("release_load_N") << " N); stroke end " << v("stroke_end_time_s") << " s; end speed " << v("end_speed_mps")
                   << " m/s over " << v("stroke_length_m") << " m; lift-off " << v("liftoff_time_s")
                   << " s; energy residual " << v("energy_residual") << "\n";
+        if (r.summary.count("pin_added_mass_kg"))
+            std::cout << "  FE pin: " << v("pin_elements") << " elements, mass " << v("pin_mass_kg") << " kg with "
+                      << v("pin_added_mass_kg") << " kg added by mass scaling while tensioning ("
+                      << v("pin_added_mass_necking_kg") << " kg from necking on); broken through at "
+                      << v("pin_separation_time_s") << " s\n";
     }
     return 0;
 }

@@ -1,5 +1,6 @@
 #include "subsystems/fe/hex8.h"
 
+#include "subsystems/fe/hex8_shape.h"
 #include "subsystems/fe/simd.h"
 
 #include <Eigen/Geometry>
@@ -20,74 +21,10 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-// Natural coordinates of the nodes (the numbering of the header); Gauss point g
-// of the 2×2×2 rule sits at kSign[g]/√3, next to node g.
-constexpr int kSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                             {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-// The neighbour of node a along ξ, η and ζ (the node whose natural coordinates
-// differ from a's in that one direction).
-constexpr int kNeighbourXi[8] = {1, 0, 3, 2, 5, 4, 7, 6};
-constexpr int kNeighbourEta[8] = {3, 2, 1, 0, 7, 6, 5, 4};
-constexpr int kNeighbourZeta[8] = {4, 5, 6, 7, 0, 1, 2, 3};
-constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                               {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-// Below this det(∂X/∂ξ)/(ℓ/2)³ an element is degenerate (1 for a cube).
-constexpr double kMinScaledJacobian = 1e-6;
-
-double shape(int a, const Vector3d& xi) {
-    return 0.125 * (1.0 + kSign[a][0] * xi[0]) * (1.0 + kSign[a][1] * xi[1]) *
-           (1.0 + kSign[a][2] * xi[2]);
-}
-
-Vector3d naturalGradient(int a, const Vector3d& xi) {
-    const double s0 = kSign[a][0], s1 = kSign[a][1], s2 = kSign[a][2];
-    const double t0 = 1.0 + s0 * xi[0], t1 = 1.0 + s1 * xi[1], t2 = 1.0 + s2 * xi[2];
-    return Vector3d(0.125 * s0 * t1 * t2, 0.125 * s1 * t0 * t2, 0.125 * s2 * t0 * t1);
-}
-
-// Shape-function values and natural gradients at the Gauss points and the
-// centre; the same for every element.
-struct NaturalTables {
-    std::array<std::array<Vector3d, 8>, 8> grad_gp;  // [g][a]
-    std::array<std::array<double, 8>, 8> shape_gp;   // [g][a]
-    std::array<Vector3d, 8> grad_centre;             // [a]
-    std::array<std::array<Vector3d, 8>, 8> grad_corner;  // [corner][a]
-};
-
-const NaturalTables& naturalTables() {
-    static const NaturalTables tables = [] {
-        NaturalTables t;
-        const double r = 1.0 / std::sqrt(3.0);
-        for (int g = 0; g < 8; ++g) {
-            const Vector3d xi_gp(r * kSign[g][0], r * kSign[g][1], r * kSign[g][2]);
-            const Vector3d xi_node(kSign[g][0], kSign[g][1], kSign[g][2]);
-            for (int a = 0; a < 8; ++a) {
-                t.grad_gp[g][a] = naturalGradient(a, xi_gp);
-                t.shape_gp[g][a] = shape(a, xi_gp);
-                t.grad_corner[g][a] = naturalGradient(a, xi_node);
-            }
-        }
-        for (int a = 0; a < 8; ++a) t.grad_centre[a] = naturalGradient(a, Vector3d::Zero());
-        return t;
-    }();
-    return tables;
-}
-
-using NodeArray = std::array<Vector3d, 8>;
-
-void gather(const std::array<int, 8>& c, const std::vector<Vector3d>& x, NodeArray& xe) {
-    for (int a = 0; a < 8; ++a) xe[a] = x[c[a]];
-}
+using namespace brick;  // the trilinear brick (hex8_shape.h)
 
 void scatterAdd(const std::array<int, 8>& c, const NodeArray& fe, std::vector<Vector3d>& f) {
     for (int a = 0; a < 8; ++a) f[c[a]] += fe[a];
-}
-
-// Σₐ xₐ ⊗ gₐ: F from nodal positions and gradients, or ∂x/∂ξ from natural ones.
-Matrix3d gradientOf(const NodeArray& xe, const std::array<Vector3d, 8>& grad) {
-    Matrix3d F = Matrix3d::Zero();
-    for (int a = 0; a < 8; ++a) F.noalias() += xe[a] * grad[a].transpose();
-    return F;
 }
 
 // cof F = det F · F⁻ᵀ, columns f₁×f₂, f₂×f₀, f₀×f₁ of the columns fᵢ of F.
@@ -97,15 +34,6 @@ Matrix3d cofactor(const Matrix3d& F) {
     cof.col(1) = F.col(2).cross(F.col(0));
     cof.col(2) = F.col(0).cross(F.col(1));
     return cof;
-}
-
-// Triple product of the three edges leaving corner a: det(∂x/∂ξ) at that
-// corner up to a sign and a factor ⅛ that cancel in det F = det(∂x/∂ξ)/det(∂X/∂ξ).
-double cornerTriple(const NodeArray& xe, int a) {
-    const Vector3d e0 = xe[kNeighbourXi[a]] - xe[a];
-    const Vector3d e1 = xe[kNeighbourEta[a]] - xe[a];
-    const Vector3d e2 = xe[kNeighbourZeta[a]] - xe[a];
-    return e0.dot(e1.cross(e2));
 }
 
 double minCornerDetF(const NodeArray& xe, const std::array<double, 8>& inv_det0) {

@@ -1,0 +1,89 @@
+#pragma once
+/// The trilinear brick both element blocks share (hex8.h's node numbering):
+/// natural coordinates of the nodes, shape functions and their natural
+/// gradients, the tables of them at the 2×2×2 Gauss points, the centre and
+/// the corners, and the per-element node gathers. Internal to the FE engine.
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace catapult::fe::brick {
+
+using NodeArray = std::array<Eigen::Vector3d, 8>;
+
+// Natural coordinates of the nodes (the numbering of hex8.h); Gauss point g
+// of the 2×2×2 rule sits at kSign[g]/√3, next to node g.
+constexpr int kSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                             {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+// The neighbour of node a along ξ, η and ζ (the node whose natural coordinates
+// differ from a's in that one direction).
+constexpr int kNeighbourXi[8] = {1, 0, 3, 2, 5, 4, 7, 6};
+constexpr int kNeighbourEta[8] = {3, 2, 1, 0, 7, 6, 5, 4};
+constexpr int kNeighbourZeta[8] = {4, 5, 6, 7, 0, 1, 2, 3};
+constexpr int kEdges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                               {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+// Below this det(∂X/∂ξ)/(ℓ/2)³ an element is degenerate (1 for a cube).
+constexpr double kMinScaledJacobian = 1e-6;
+
+inline double shape(int a, const Eigen::Vector3d& xi) {
+    return 0.125 * (1.0 + kSign[a][0] * xi[0]) * (1.0 + kSign[a][1] * xi[1]) * (1.0 + kSign[a][2] * xi[2]);
+}
+
+inline Eigen::Vector3d naturalGradient(int a, const Eigen::Vector3d& xi) {
+    const double s0 = kSign[a][0], s1 = kSign[a][1], s2 = kSign[a][2];
+    const double t0 = 1.0 + s0 * xi[0], t1 = 1.0 + s1 * xi[1], t2 = 1.0 + s2 * xi[2];
+    return Eigen::Vector3d(0.125 * s0 * t1 * t2, 0.125 * s1 * t0 * t2, 0.125 * s2 * t0 * t1);
+}
+
+// Shape-function values and natural gradients at the Gauss points, the
+// centre and the corners; the same for every element.
+struct NaturalTables {
+    std::array<std::array<Eigen::Vector3d, 8>, 8> grad_gp;      // [g][a]
+    std::array<std::array<double, 8>, 8> shape_gp;              // [g][a]
+    std::array<Eigen::Vector3d, 8> grad_centre;                 // [a]
+    std::array<std::array<Eigen::Vector3d, 8>, 8> grad_corner;  // [corner][a]
+};
+
+inline const NaturalTables& naturalTables() {
+    static const NaturalTables tables = [] {
+        NaturalTables t;
+        const double r = 1.0 / std::sqrt(3.0);
+        for (int g = 0; g < 8; ++g) {
+            const Eigen::Vector3d xi_gp(r * kSign[g][0], r * kSign[g][1], r * kSign[g][2]);
+            const Eigen::Vector3d xi_node(kSign[g][0], kSign[g][1], kSign[g][2]);
+            for (int a = 0; a < 8; ++a) {
+                t.grad_gp[g][a] = naturalGradient(a, xi_gp);
+                t.shape_gp[g][a] = shape(a, xi_gp);
+                t.grad_corner[g][a] = naturalGradient(a, xi_node);
+            }
+        }
+        for (int a = 0; a < 8; ++a) t.grad_centre[a] = naturalGradient(a, Eigen::Vector3d::Zero());
+        return t;
+    }();
+    return tables;
+}
+
+inline void gather(const std::array<int, 8>& c, const std::vector<Eigen::Vector3d>& x, NodeArray& xe) {
+    for (int a = 0; a < 8; ++a) xe[a] = x[c[a]];
+}
+
+// Σₐ xₐ ⊗ gₐ: F from nodal positions and gradients, or ∂x/∂ξ from natural ones.
+inline Eigen::Matrix3d gradientOf(const NodeArray& xe, const std::array<Eigen::Vector3d, 8>& grad) {
+    Eigen::Matrix3d F = Eigen::Matrix3d::Zero();
+    for (int a = 0; a < 8; ++a) F.noalias() += xe[a] * grad[a].transpose();
+    return F;
+}
+
+// Triple product of the three edges leaving corner a: det(∂x/∂ξ) at that
+// corner up to a sign and a factor ⅛ that cancel in det F = det(∂x/∂ξ)/det(∂X/∂ξ).
+inline double cornerTriple(const NodeArray& xe, int a) {
+    const Eigen::Vector3d e0 = xe[kNeighbourXi[a]] - xe[a];
+    const Eigen::Vector3d e1 = xe[kNeighbourEta[a]] - xe[a];
+    const Eigen::Vector3d e2 = xe[kNeighbourZeta[a]] - xe[a];
+    return e0.dot(e1.cross(e2));
+}
+
+}  // namespace catapult::fe::brick
