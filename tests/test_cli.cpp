@@ -95,6 +95,22 @@ TEST(Cli, OutOfRangeIsRejected) {
     expectInputError("out_of_range", "orifice_area=\"3.0e-4 m^2\"", "orifice_area=\"-3.0e-4 m^2\"", "orifice_area");
 }
 
+// The FE pin's bad input: exit 2 at the attribute's line, naming it; a run
+// writes nothing.
+TEST(Cli, BadBreakingPinIsRejected) {
+    expectInputError("pin_wide_neck", "neck_diameter=\"20 mm\"", "neck_diameter=\"40 mm\"",
+                     "neck_diameter = 0.04 m is not < bar_diameter (0.032 m)");
+    expectInputError("pin_coarse", "along_neck=\"8\"", "along_neck=\"1\"", "along_neck");
+    expectInputError("pin_yield", "yield=\"450 MPa\" ultimate=\"585 MPa\"", "yield=\"600 MPa\" ultimate=\"585 MPa\"",
+                     "ultimate must be >= yield");
+    const fs::path dir = scratch("pin_bad_run");
+    const Result r = run("run " + kModel + " --quiet --out " + dir.string() +
+                         " --set holdback/release_element@fracture_strain=1.5");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("fracture_strain"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST(Cli, MissingGearIsRejected) {
     const auto [path, line] = badModel("missing_gear", "<gear name=\"main_right\"", "<gear name=\"main_left\"");
     const Result r = run("check " + path);
