@@ -11,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -23,6 +24,8 @@
 #include "model/reader.h"
 #include "study/launch.h"
 #include "study/outputs.h"
+#include "study/study_file.h"
+#include "study/sweep.h"
 
 namespace {
 
@@ -181,6 +184,28 @@ void calibratePin(ModelDocument& doc, const ModelSpec& spec, bool quiet) {
     }
 }
 
+// Runs a study's cases (study/sweep.h): exit status 0 when every case ran,
+// 1 when any failed (each recorded in summary.csv with its message).
+int sweepCommand(const std::string& file, const std::string& out, int jobs, bool resume, const std::string& fidelity,
+                 bool quiet) {
+    const Study st = readStudy(file);
+    SweepOptions o;
+    o.out = out.empty() ? "results/" + std::filesystem::path(file).stem().string() : out;
+    o.jobs = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
+    o.resume = resume;
+    o.fidelity = fidelity;
+    const std::size_t n = st.cases.size();
+    if (!quiet)
+        o.progress = [&](const std::string& name, const std::string& status, int done) {
+            std::cerr << fmt::format("  [{}/{}] {}: {}\n", done, n, name, status);
+        };
+    const SweepResult r = runSweep(st, o);
+    if (!quiet)
+        std::cout << fmt::format("sweep {}: {} cases ran, {} kept from before, {} failed; {}/summary.csv\n", file, r.ran,
+                                 r.kept, r.failed, o.out);
+    return r.failed > 0 ? 1 : 0;
+}
+
 int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet, bool pin_only) {
     ModelDocument doc = ModelDocument::load(model);
     const ModelSpec spec = readModel(doc);
@@ -233,12 +258,14 @@ int main(int argc, char** argv) {
     std::string study;
     int jobs = 0;
     bool resume = false;
-    auto* sweep = app.add_subcommand("sweep", "run a parametric study (not available yet)");
-    sweep->add_option("STUDY", study)->required();
-    sweep->add_option("--out", out);
-    sweep->add_option("--jobs", jobs);
-    sweep->add_flag("--resume", resume);
-    sweep->add_option("--fidelity", fidelity);
+    auto* sweep = app.add_subcommand("sweep", "run a parametric study's cases into a sweep folder");
+    sweep->add_option("STUDY", study, "study file (.xml)")->required();
+    sweep->add_option("--out", out, "sweep folder (default results/STUDY_NAME)");
+    sweep->add_option("--jobs", jobs, "cases at once (default: the cores)")->check(CLI::Range(1, 1024));
+    sweep->add_flag("--resume", resume, "keep the cases already recorded, run the rest");
+    sweep->add_option("--fidelity", fidelity, "full or reduced (overrides the study's and the model's)")
+        ->check(CLI::IsMember({"full", "reduced"}));
+    sweep->add_flag("--quiet", quiet, "no progress on the terminal");
     auto* optimize = app.add_subcommand("optimize", "optimise orifices and launch bar angle (not available yet)");
     optimize->add_option("STUDY", study)->required();
     optimize->add_option("--out", out);
@@ -256,10 +283,22 @@ int main(int argc, char** argv) {
         if (run->parsed()) return runCommand(model, out, sets, fidelity, quiet, vtk);
         if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet, pin_only);
         if (check->parsed()) {
+            if (isStudyFile(model)) {
+                const Study st = readStudy(model);
+                std::cout << fmt::format("study {}: {} cases on {}{}\n", model, st.cases.size(), st.model,
+                                         st.fidelity.empty() ? "" : " (" + st.fidelity + " fidelity)");
+                for (const StudyCase& c : st.cases) {
+                    std::cout << "  " << c.name;
+                    for (const std::string& o : c.overrides) std::cout << "  " << o;
+                    std::cout << "\n";
+                }
+                return 0;
+            }
             const ModelSpec spec = loadModel(model);
             std::cout << describeModel(spec);
             return 0;
         }
+        if (sweep->parsed()) return sweepCommand(study, out, jobs, resume, fidelity, quiet);
         if (get->parsed()) {
             const ModelDocument doc = ModelDocument::load(model);
             std::cout << doc.get(path) << "\n";
@@ -272,9 +311,8 @@ int main(int argc, char** argv) {
             doc.save(outfile.empty() ? model : outfile);
             return 0;
         }
-        if (sweep->parsed() || optimize->parsed()) {
-            std::cerr << "catapult: error: '" << (sweep->parsed() ? "sweep" : "optimize")
-                      << "' is not available in this build yet\n";
+        if (optimize->parsed()) {
+            std::cerr << "catapult: error: 'optimize' is not available in this build yet\n";
             return 2;
         }
     } catch (const InputError& e) {

@@ -53,6 +53,7 @@ catapult_test_suite(verification_tests verification
 catapult_test_suite(integration_tests integration
   test_equilibrium.cpp
   test_launch.cpp
+  test_sweep.cpp
 )
 catapult_test_suite(fe_integration_tests integration
   test_fe_launch.cpp

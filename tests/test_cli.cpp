@@ -111,6 +111,37 @@ TEST(Cli, BadBreakingPinIsRejected) {
     EXPECT_FALSE(fs::exists(dir));
 }
 
+// catapult sweep: a malformed study is exit 2 with file and line before
+// anything runs; a sweep with a failing case finishes the others and exits 1;
+// check describes a study.
+TEST(Cli, SweepExitStatus) {
+    const std::string bad = scratch("bad_study.xml").string();
+    std::ofstream(bad) << "<study model=\"" << kModel << "\">\n  <case name=\"a\">\n    <set path=\"launch_bar@angle\" value=\"40 kg\"/>\n  </case>\n</study>\n";
+    const fs::path none = scratch("bad_sweep");
+    Result r = run("sweep " + bad + " --quiet --out " + none.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(bad + ":3:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("case 'a'"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(none));
+
+    const std::string mixed = scratch("mixed_study.xml").string();
+    std::ofstream(mixed) << "<study model=\"" << kModel << "\" fidelity=\"reduced\">\n"
+                         << "  <set path=\"simulation@t_end\" value=\"0.2 s\"/>\n"
+                         << "  <case name=\"ok\"><set path=\"launch_bar@angle\" value=\"40 deg\"/></case>\n"
+                         << "  <case name=\"steep\"><set path=\"launch_bar@pivot_z\" value=\"0.1 m\"/>"
+                            "<set path=\"launch_bar@angle\" value=\"55 deg\"/></case>\n</study>\n";
+    const fs::path out = scratch("mixed_sweep");
+    r = run("sweep " + mixed + " --quiet --jobs 2 --out " + out.string());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_TRUE(fs::exists(out / "cases" / "ok" / "summary.json"));
+    EXPECT_TRUE(fs::exists(out / "cases" / "steep" / "failed.json"));
+    EXPECT_TRUE(fs::exists(out / "summary.csv"));
+
+    r = run("check " + mixed);
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_NE(r.output.find("2 cases"), std::string::npos) << r.output;
+}
+
 TEST(Cli, MissingGearIsRejected) {
     const auto [path, line] = badModel("missing_gear", "<gear name=\"main_right\"", "<gear name=\"main_left\"");
     const Result r = run("check " + path);

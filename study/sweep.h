@@ -1,0 +1,47 @@
+#pragma once
+/// Running a study's cases (interfaces.md "A sweep folder"): a run folder per
+/// case, cases/NAME/, and summary.csv, a row per case: its name, status
+/// (ok / failed), message, the value of each overridden path, then the
+/// summary keys (the contract's first).
+///
+/// Cases run on `jobs` threads, each taking the next case as it finishes
+/// one. A case is written into cases/NAME.partial/ and renamed to
+/// cases/NAME/ when its run folder is complete, and summary.csv is rewritten
+/// (to a temporary name, then renamed) each time a case ends, so a killed
+/// sweep leaves finished cases whole and nothing half written. A case that
+/// fails (bad run: exit status 1 of a single run) is recorded in
+/// cases/NAME/failed.json and in summary.csv with its message; the others go
+/// on. With resume, the cases already recorded (a run folder with its
+/// summary.json, or failed.json) are kept and only the rest run; a
+/// half-finished case (NAME.partial) is run again.
+#include <functional>
+#include <string>
+
+#include "study/study_file.h"
+
+namespace catapult {
+
+struct SweepOptions {
+    std::string out;          ///< the sweep folder
+    int jobs = 1;             ///< threads
+    bool resume = false;
+    std::string fidelity;     ///< overrides the study's and the model's when set
+    /// Called after each case with its name, "ok", "failed" or "kept", and
+    /// the number of cases done so far (from any thread, one at a time).
+    std::function<void(const std::string&, const std::string&, int)> progress;
+};
+
+struct SweepResult {
+    int ran = 0, kept = 0, failed = 0;
+};
+
+/// Runs the study's cases into options.out. Throws InputError for an out
+/// folder that exists and is not a sweep of this study (without resume:
+/// any existing cases/ folder).
+SweepResult runSweep(const Study& study, const SweepOptions& options);
+
+/// summary.csv's text for the cases recorded under `out` (the study's order;
+/// cases not yet run are left out).
+std::string sweepSummaryCsv(const Study& study, const std::string& out);
+
+}  // namespace catapult
