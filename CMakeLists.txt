@@ -18,6 +18,7 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=native" CACHE STRING "Release flags" FOR
 
 option(CATAPULT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CATAPULT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CATAPULT_WITH_MPI "catapult sweep over MPI ranks (OpenMPI)" ON)
 
 find_package(Simbody REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -26,6 +27,12 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(fmt REQUIRED)
 find_package(Threads REQUIRED)
+if(CATAPULT_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(NOT MPI_CXX_FOUND)
+    message(WARNING "CATAPULT_WITH_MPI: no MPI found (libopenmpi-dev); catapult sweep runs on threads only")
+  endif()
+endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # GCC bug 105593 (the false "may be used uninitialized" in avx512fintrin.h

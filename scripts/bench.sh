@@ -92,6 +92,59 @@ print(f"  real-time factor (sim / median process wall)  {show(ratio(sim, t_med))
 PY
 
 # The FE kernels (Google Benchmark): ns per element (quad) per evaluation.
+# A sweep: the seed's Table 2 at reduced fidelity (12 cases of 3.8 s) on one
+# job and on two, and on two MPI ranks when the build has MPI: the best of 3
+# wall times each, parallel efficiency T1/(2*T2), and the MPI overhead per
+# case against a case's own run time (the launcher's and MPI_Init's start-up,
+# timed apart on a study of two 1 ms cases, left out: it is once per sweep).
+# The ranks run unbound (--bind-to none): rank 0 runs a case beside its
+# dispatcher, and bound to one core the cases ran 7 % slower.
+sweep_study="data/studies/table2.xml"
+best_time() {  # the shortest wall time of 3 runs of: "$@" (its --out folder replaced each time)
+    local best="" t0 t1 k
+    for k in 1 2 3; do
+        rm -rf "$tmp/sweep_run"
+        t0=$(date +%s.%N)
+        "$@" --out "$tmp/sweep_run" >/dev/null 2>&1
+        t1=$(date +%s.%N)
+        best=$("$CATAPULT_PYTHON" -c "b='$best'; t=$t1-$t0; print(t if not b else min(float(b), t))")
+    done
+    echo "$best"
+}
+echo
+echo "sweep of $sweep_study (reduced fidelity):"
+t1=$(best_time build/catapult sweep "$sweep_study" --fidelity reduced --quiet --jobs 1)
+cp "$tmp/sweep_run/summary.csv" "$tmp/sweep1.csv"
+t2=$(best_time build/catapult sweep "$sweep_study" --fidelity reduced --quiet --jobs 2)
+"$CATAPULT_PYTHON" - "$tmp/sweep1.csv" "$t1" "$t2" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+t1, t2 = float(sys.argv[2]), float(sys.argv[3])
+case = sum(float(r["wall_time_s"]) for r in rows) / len(rows)
+print(f"  {len(rows)} cases, {case:.3f} s per case (its own wall time)")
+print(f"  1 job {t1:.2f} s, 2 jobs {t2:.2f} s: parallel efficiency {t1 / (2 * t2) * 100:.0f} % (best of 3)")
+PY
+if command -v mpirun >/dev/null 2>&1 && ldd build/catapult 2>/dev/null | grep libmpi >/dev/null; then
+    root=""
+    [[ "$(id -u)" -eq 0 ]] && root="--allow-run-as-root"
+    mpi=(mpirun -np 2 --oversubscribe --bind-to none $root)
+    tm=$(best_time "${mpi[@]}" build/catapult sweep "$sweep_study" --fidelity reduced --quiet)
+    # The launcher's and MPI_Init's fixed cost: a study of two 1 ms cases.
+    printf '<study model="%s/data/models/uav20t.xml" fidelity="reduced">\n  <set path="simulation@t_end" value="1 ms"/>\n  <case name="a"/>\n  <case name="b"><set path="launch_bar@angle" value="40 deg"/></case>\n</study>\n' "$PWD" > "$tmp/tiny.xml"
+    s0=$(best_time build/catapult sweep "$tmp/tiny.xml" --quiet --jobs 2)
+    s1=$(best_time "${mpi[@]}" build/catapult sweep "$tmp/tiny.xml" --quiet)
+    "$CATAPULT_PYTHON" - "$tmp/sweep1.csv" "$t2" "$tm" "$s0" "$s1" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+t2, tm, s0, s1 = (float(x) for x in sys.argv[2:6])
+case = sum(float(r["wall_time_s"]) for r in rows) / len(rows)
+startup = s1 - s0
+per = (tm - t2 - startup) / len(rows)
+print(f"  2 MPI ranks {tm:.2f} s (best of 3), of which {startup:.2f} s the launcher's and MPI's start-up: "
+      f"{per * 1e3:+.1f} ms per case against 2 threads, {per / case * 100:+.1f} % of a case's run time")
+PY
+fi
+
 if [[ -x build/bench_fe ]]; then
     echo
     echo "FE kernels (time per element per force evaluation):"

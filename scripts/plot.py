@@ -2,14 +2,32 @@
 """Plots of a catapult launch run folder, or of a sweep folder.
 
     plot.py RUN_DIR
+    plot.py SWEEP_DIR
 
 A run folder holds timeseries.csv and summary.json (see the README); the plots
 go to RUN_DIR/plots/, one PNG per quantity against time, with the release,
 stroke end and lift-off events marked by dashed vertical lines.
 
-A sweep folder holds cases/NAME/timeseries.csv: the cases are overlaid, one PNG
-per quantity, with a legend by case name, and RUN_DIR/plots/summary.md gets a
-table of the summary keys per case.
+A sweep folder holds cases/NAME/ (a run folder per case) and summary.csv: a
+header `case,status,message,<override path>...,<summary key>...` (a column is
+an override path when its name holds '@', as launch_bar@angle) and a row per
+case, status `ok` or `failed` (then message says why). Without summary.csv the
+cases are the folders cases/NAME/ holding a timeseries.csv (no overrides known;
+a folder with only a failed.json is a failed case). Failed cases are left out
+of the plots and listed in summary.md with their message. Into SWEEP_DIR/plots/:
+
+  - the cases overlaid, one PNG per quantity (as for a run folder), legend by
+    case name;
+  - grouped figures, as the paper's Figures 5-13: for each override path p
+    whose value differs between cases, and each combination of the values of
+    the other varying overrides shared by at least two cases that differ only
+    in p, one PNG per quantity (acceleration, climb_speed, nlg_force,
+    mlg_force, nlg_stroke, mlg_stroke, pitch, pitch_rate), legend by the value
+    of p as written in the study, named group_<p>[_at_<other><value>...]_<quantity>.png,
+    e.g. group_launch_bar_angle_at_eps0.30_pitch.png (group PNGs of earlier
+    renderings that no longer apply are removed);
+  - summary.md: the failed cases, a table of the override values and summary
+    keys (a row per case), then per group a table of its key results.
 
 Exit status: 0 done, 2 the folder holds neither (or its data cannot be read).
 """
@@ -17,6 +35,7 @@ import csv
 import json
 import math
 import os
+import re
 import sys
 
 import matplotlib
@@ -105,6 +124,49 @@ FIGURES = [
         Panel("angle of attack (deg)", [Series("alpha_deg", "alpha")]),
     ]),
 ]
+
+# The paper's grouped figures (Figures 5-13): a quantity each, the strut
+# strokes split into nose and main as in its Figures 7 and 12.
+def _panel(figure_name, index=0):
+    return next(f for f in FIGURES if f.name == figure_name).panels[index]
+
+
+GROUP_FIGURES = [
+    Figure("acceleration", "Longitudinal acceleration along the deck", [_panel("acceleration")]),
+    Figure("climb_speed", "Climb speed of the CG", [_panel("climb_speed")]),
+    Figure("nlg_force", "Nose gear tyre–deck contact force (normal, both tyres)",
+           [_panel("nlg_force")]),
+    Figure("mlg_force", "Main gear tyre–deck contact force (normal, both gears)",
+           [_panel("mlg_force")]),
+    Figure("nlg_stroke", "Nose strut stroke (compression positive)", [_panel("strut_stroke", 0)]),
+    Figure("mlg_stroke", "Main strut stroke (mean of both gears, compression positive)",
+           [_panel("strut_stroke", 1)]),
+    Figure("pitch", "Pitch angle (nose up positive)", [_panel("pitch")]),
+    Figure("pitch_rate", "Pitch rate (nose up positive)", [_panel("pitch_rate")]),
+]
+
+# Override paths of the seed's studies: label, name in file names when the
+# path varies, tag before its value when the path is held ("..._at_eps0.30").
+# Other paths get their last element and attribute (see override_names).
+KNOWN_OVERRIDES = {
+    "launch_bar@angle": ("launch bar angle φ", "launch_bar_angle", "angle"),
+    "holdback/release_element@fracture_strain": ("fracture strain ε_m", "fracture_strain", "eps"),
+    "simulation@t_end": ("end time t_end", "t_end", "tend"),
+}
+
+# The key results of a group's table in summary.md: summary key, column
+# header, scale from the key's unit, format.
+GROUP_KEYS = [
+    ("release_time_s", "release (s)", 1.0, ".3f"),
+    ("max_nlg_force_N", "max NLG force (kN)", 1e-3, ".1f"),
+    ("max_mlg_force_N", "max MLG force (kN)", 1e-3, ".1f"),
+    ("min_pitch_deg_first_1s", "min pitch, first 1 s (deg)", 1.0, ".2f"),
+    ("max_pitch_rate_dps_after_stroke_end", "max pitch rate after stroke end (deg/s)", 1.0, ".2f"),
+    ("end_speed_mps", "end speed (m/s)", 1.0, ".2f"),
+]
+
+CASE_COLUMNS = ("case", "status", "message")
+
 
 class InputError(Exception):
     """Bad or missing input: exit status 2."""
@@ -276,24 +338,400 @@ def format_value(v):
         return str(v).lower()
     if isinstance(v, float):
         return f"{v:.6g}"
-    return str(v).replace("|", "\\|")
+    return md_text(str(v))
 
 
-def write_summary_md(run_dir, cases):
-    keys = [k for k in SUMMARY_KEYS if any(k in s for _, _, s in cases)]
-    for _, _, s in cases:
-        keys += [k for k in s if k not in keys]
-    lines = [f"# Sweep summary: {len(cases)} cases", "",
-             "| case | " + " | ".join(keys) + " |",
-             "|---|" + "---|" * len(keys)]
-    for name, _, s in cases:
-        lines.append(f"| {name} | " + " | ".join(format_value(s.get(k)) for k in keys) + " |")
+def md_text(text):
+    """Text safe in a markdown table cell: '|' escaped, line breaks as spaces."""
+    return " ".join(str(text).split()).replace("|", "\\|")
+
+
+class Case:
+    """One case of a sweep: its overrides as written in the study ({path: text}),
+    its summary keys, and its timeseries (None when failed or missing)."""
+
+    def __init__(self, name, status="ok", message="", overrides=None, summary=None, ts=None):
+        self.name, self.status, self.message = name, status, message
+        self.overrides = overrides or {}
+        self.summary = summary or {}
+        self.ts = ts
+
+
+def parse_cell(text):
+    """A summary cell of summary.csv: empty is None, true/false a bool, a number a
+    float, anything else the text."""
+    t = text.strip()
+    if not t:
+        return None
+    if t.lower() in ("true", "false"):
+        return t.lower() == "true"
+    try:
+        return float(t)
+    except ValueError:
+        return t
+
+
+def check_case_name(name, where):
+    if not name or name in (".", "..") or "/" in name or "\\" in name:
+        raise InputError(f"{where}: case name '{name}' is not a folder name under cases/")
+
+
+def read_sweep_csv(path, cases_dir):
+    """Reads summary.csv (RFC 4180) and each ok case's folder. Returns (cases,
+    override paths, summary keys), both lists in the header's order."""
+    try:
+        with open(path, newline="", encoding="utf-8") as f:
+            reader = csv.reader(f)
+            rows = [(reader.line_num, row) for row in reader]
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        raise InputError(f"{path}: cannot read: {e}")
+    if not rows:
+        raise InputError(f"{path}: empty file, expected the header line "
+                         f"'case,status,message,...'")
+    header = [h.strip() for h in rows[0][1]]
+    missing = [c for c in CASE_COLUMNS if c not in header]
+    if missing:
+        raise InputError(f"{path}:1: no column(s) {', '.join(repr(c) for c in missing)} in the "
+                         f"header (expected 'case,status,message,<override paths>,<summary keys>')")
+    seen = set()
+    for h in header:
+        if h in seen:
+            raise InputError(f"{path}:1: column '{h}' appears twice in the header")
+        seen.add(h)
+    col = {h: j for j, h in enumerate(header)}
+    paths = [h for h in header if h not in CASE_COLUMNS and "@" in h]
+    keys = [h for h in header if h not in CASE_COLUMNS and "@" not in h]
+    cases, names = [], set()
+    for line, row in rows[1:]:
+        if not any(c.strip() for c in row):
+            continue
+        where = f"{path}:{line}"
+        if len(row) != len(header):
+            raise InputError(f"{where}: {len(row)} fields, the header has {len(header)}")
+        name = row[col["case"]].strip()
+        check_case_name(name, where)
+        if name in names:
+            raise InputError(f"{where}: case '{name}' appears twice")
+        names.add(name)
+        status = row[col["status"]].strip().lower()
+        if status not in ("ok", "failed"):
+            raise InputError(f"{where}: case '{name}': status '{row[col['status']].strip()}' is "
+                             f"not 'ok' or 'failed'")
+        overrides = {p: row[col[p]].strip() for p in paths}
+        message = row[col["message"]].strip()
+        if status == "failed":
+            cases.append(Case(name, "failed", message, overrides))
+            continue
+        summary = {k: parse_cell(row[col[k]]) for k in keys}
+        d = os.path.join(cases_dir, name)
+        if os.path.isfile(os.path.join(d, "summary.json")):
+            summary.update(read_summary(os.path.join(d, "summary.json")))
+        ts = None
+        if os.path.isfile(os.path.join(d, "timeseries.csv")):
+            ts = read_timeseries(os.path.join(d, "timeseries.csv"))
+        else:
+            print(f"plot: warning: {where}: case '{name}' is ok but {d} has no timeseries.csv; "
+                  f"left out of the plots", file=sys.stderr)
+        cases.append(Case(name, "ok", message, overrides, summary, ts))
+    if not cases:
+        raise InputError(f"{path}: no case rows after the header")
+    return cases, paths, keys
+
+
+def failed_message(path):
+    """The message of a case folder's failed.json (its 'message' or 'error')."""
+    try:
+        with open(path) as f:
+            text = f.read()
+    except OSError as e:
+        return f"failed.json cannot be read: {e.strerror}"
+    try:
+        data = json.loads(text)
+    except ValueError:
+        return text.strip()
+    if isinstance(data, dict):
+        for k in ("message", "error"):
+            if isinstance(data.get(k), str):
+                return data[k]
+    return json.dumps(data)
+
+
+def read_sweep_folders(run_dir, cases_dir):
+    """The cases without summary.csv: cases/NAME/ with a timeseries.csv (ok) or a
+    failed.json (failed); NAME.partial (a case being written) is ignored."""
+    names = []
+    if os.path.isdir(cases_dir):
+        names = sorted(n for n in os.listdir(cases_dir)
+                       if os.path.isdir(os.path.join(cases_dir, n))
+                       and not n.endswith(".partial"))
+    cases = []
+    for n in names:
+        d = os.path.join(cases_dir, n)
+        if os.path.isfile(os.path.join(d, "timeseries.csv")):
+            cases.append(Case(n, "ok", "", {}, read_summary(os.path.join(d, "summary.json")),
+                              read_timeseries(os.path.join(d, "timeseries.csv"))))
+        elif os.path.isfile(os.path.join(d, "failed.json")):
+            cases.append(Case(n, "failed", failed_message(os.path.join(d, "failed.json"))))
+    if not cases:
+        raise InputError(f"{run_dir}: neither a run folder (no timeseries.csv) nor a "
+                         f"sweep folder (no summary.csv, no cases/*/timeseries.csv)")
+    return cases
+
+
+_NUMBER = re.compile(r"\s*([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*")
+
+
+def value_key(text):
+    """Compares and orders override values: '40 deg', '40deg' and '40.0 deg' are
+    one value, '0.3' and '0.30' too; numbers order by value (then unit), other
+    text after them, and an empty cell (the model's own value) last."""
+    if text is None or not text.strip():
+        return (2, 0.0, "")
+    m = _NUMBER.fullmatch(text)
+    if m:
+        return (0, float(m.group(1)), "".join(m.group(2).split()))
+    return (1, 0.0, " ".join(text.split()))
+
+
+def display_value(text):
+    return " ".join(text.split()) if text and text.strip() else "(model's own)"
+
+
+def sanitize(text):
+    """A piece of a file name: spaces dropped, anything but letters, digits and
+    '.+-' as '_'. '40 deg' gives '40deg', '0.30' stays '0.30'."""
+    s = re.sub(r"[^A-Za-z0-9.+\-]+", "_", "".join(text.split())).strip("_")
+    return s or "none"
+
+
+class OverrideName:
+    def __init__(self, label, slug, tag):
+        self.label, self.slug, self.tag = label, slug, tag
+
+
+def override_names(paths):
+    """{path: OverrideName}: KNOWN_OVERRIDES, else the label is the path, the slug
+    its last element and attribute, the tag its attribute; the full path when
+    these would clash between two paths."""
+    names = {}
+    for p in paths:
+        if p in KNOWN_OVERRIDES:
+            names[p] = OverrideName(*KNOWN_OVERRIDES[p])
+        else:
+            element, _, attr = p.rpartition("@")
+            last = element.split("/")[-1]
+            names[p] = OverrideName(p, sanitize(f"{last}_{attr}" if last else attr),
+                                    sanitize(attr))
+    for field in ("slug", "tag"):
+        values = [getattr(n, field) for n in names.values()]
+        for p, n in names.items():
+            if values.count(getattr(n, field)) > 1:
+                setattr(n, field, sanitize(p))
+    return names
+
+
+class Group:
+    """Cases that differ only in the override `path`: the others held at
+    `held` [(path, value as written)]."""
+
+    def __init__(self, path, held, cases, stem, title):
+        self.path, self.held, self.cases, self.stem, self.title = path, held, cases, stem, title
+
+
+def varying_paths(cases, paths):
+    """The override paths whose value differs between the ok cases."""
+    ok = [c for c in cases if c.status == "ok"]
+    return [p for p in paths if len({value_key(c.overrides.get(p)) for c in ok}) > 1]
+
+
+def find_groups(cases, paths, names):
+    """For each varying path p and each combination of the other varying paths'
+    values shared by at least two ok cases with different values of p: a Group,
+    its cases ordered by the value of p."""
+    ok = [c for c in cases if c.status == "ok"]
+    varying = varying_paths(cases, paths)
+    groups, stems = [], set()
+    for p in varying:
+        others = [q for q in varying if q != p]
+        buckets = {}
+        for c in ok:
+            buckets.setdefault(tuple(value_key(c.overrides.get(q)) for q in others), []).append(c)
+        for key in sorted(buckets):
+            members = buckets[key]
+            if len({value_key(c.overrides.get(p)) for c in members}) < 2:
+                continue
+            members = sorted(members, key=lambda c: value_key(c.overrides.get(p)))
+            held = [(q, display_value(members[0].overrides.get(q))) for q in others]
+            stem = "group_" + names[p].slug
+            if held:
+                stem += "_at_" + "_".join(names[q].tag + sanitize(v) for q, v in held)
+            base, k = stem, 2
+            while stem in stems:
+                stem, k = f"{base}_{k}", k + 1
+            stems.add(stem)
+            title = f"{names[p].label} varies"
+            if held:
+                title += ", at " + ", ".join(f"{names[q].label} = {v}" for q, v in held)
+            groups.append(Group(p, held, members, stem, title))
+    return groups
+
+
+def group_labels(group):
+    """Legend labels: the value of the varying path, with the case name when two
+    cases share it."""
+    values = [display_value(c.overrides.get(group.path)) for c in group.cases]
+    return [v if values.count(v) == 1 else f"{v} ({c.name})"
+            for v, c in zip(values, group.cases)]
+
+
+def case_colours(n):
+    if n <= 10:
+        return [plt.get_cmap("tab10")(i) for i in range(n)]
+    return [plt.get_cmap("viridis")(i / (n - 1)) for i in range(n)]
+
+
+def plot_group(out_dir, group, names):
+    """One PNG per GROUP_FIGURES quantity, the group's cases overlaid, legend by
+    the varying value. Returns {quantity: path}."""
+    labels = group_labels(group)
+    colours = case_colours(len(group.cases))
+    written = {}
+    for figspec in GROUP_FIGURES:
+        panel = figspec.panels[0]
+        s = panel.series[0]
+        members = [(c, label, colour) for c, label, colour in zip(group.cases, labels, colours)
+                   if c.ts is not None and s.column in c.ts]
+        if not members:
+            print(f"plot: warning: {group.stem}: no case has column {s.column}; "
+                  f"{figspec.name} not drawn", file=sys.stderr)
+            continue
+        fig, ax = plt.subplots(figsize=(9, 5.4))
+        for c, label, colour in members:
+            ax.plot(c.ts["t_s"], c.ts[s.column] * s.scale, color=colour, linewidth=1.3,
+                    label=label)
+            for key, _, style in EVENTS:
+                te = event_time(c.summary, key)
+                if te is not None:
+                    ax.axvline(te, color=colour, linestyle=style, linewidth=0.8, alpha=0.6)
+        handles = [Line2D([], [], color=colour, linewidth=1.3, label=label)
+                   for _, label, colour in members]
+        handles += [Line2D([], [], color="grey", linestyle=style, linewidth=0.8, label=label)
+                    for _, label, style in EVENTS]
+        ax.legend(handles=handles, loc="best", fontsize=8, ncol=2,
+                  title=names[group.path].label, title_fontsize=8)
+        finish_axes(ax, panel, last=True)
+        ax.set_title(group.title, fontsize=10)
+        fig.suptitle(figspec.title)
+        fig.tight_layout()
+        path = os.path.join(out_dir, f"{group.stem}_{figspec.name}.png")
+        save(fig, path)
+        written[figspec.name] = path
+    return written
+
+
+def remove_stale_groups(out_dir, written):
+    """Group PNGs left by an earlier rendering whose groups no longer exist."""
+    keep = {os.path.basename(p) for p in written}
+    for f in os.listdir(out_dir):
+        if f.startswith("group_") and f.endswith(".png") and f not in keep:
+            os.remove(os.path.join(out_dir, f))
+
+
+def group_cell(summary, key, scale, fmt):
+    v = summary.get(key)
+    if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+        return "—"
+    return format(v * scale, fmt)
+
+
+def write_summary_md(run_dir, cases, paths=(), keys=None, groups=(), group_files=None,
+                     names=None, source="the case folders"):
+    """plots/summary.md: failed cases, a row per case (overrides, summary keys),
+    then a table of key results per group. keys None: every key of the cases,
+    the contract's first."""
+    group_files = group_files or {}
+    names = names or override_names(paths)
+    if keys is None:
+        keys = [k for k in SUMMARY_KEYS if any(k in c.summary for c in cases)]
+        for c in cases:
+            keys += [k for k in c.summary if k not in keys]
+    ok = [c for c in cases if c.status == "ok"]
+    failed = [c for c in cases if c.status != "ok"]
+    varying = set(varying_paths(cases, paths))
+    lines = [f"# Sweep summary: {len(cases)} cases ({len(ok)} ok, {len(failed)} failed)", "",
+             f"Read from {source}."]
+    fixed = [p for p in paths if p not in varying and ok]
+    if fixed:
+        lines += ["", "The same in every ok case: " + ", ".join(
+            f"`{p}` = {md_text(display_value(ok[0].overrides.get(p)))}" for p in fixed) + "."]
+    unplotted = [c.name for c in ok if c.ts is None]
+    if unplotted:
+        lines += ["", "Ok but without timeseries.csv, so not plotted: " +
+                  ", ".join(md_text(n) for n in unplotted) + "."]
+    if failed:
+        lines += ["", "## Failed cases (left out of the plots)", "",
+                  "| case | message |", "|---|---|"]
+        lines += [f"| {md_text(c.name)} | {md_text(c.message) or '—'} |" for c in failed]
+    lines += ["", "## Cases", "",
+              "| " + " | ".join(["case", "status"] + [f"`{p}`" for p in paths] + keys) + " |",
+              "|" + "---|" * (2 + len(paths) + len(keys))]
+    for c in cases:
+        cells = [md_text(c.name), c.status]
+        cells += [md_text(c.overrides.get(p, "")) or "—" for p in paths]
+        cells += [format_value(c.summary.get(k)) for k in keys]
+        lines.append("| " + " | ".join(cells) + " |")
+    if groups:
+        lines += ["", "## Groups"]
+    for g in groups:
+        files = group_files.get(g.stem, {})
+        lines += ["", f"### {md_text(g.title)}", ""]
+        if files:
+            lines += [f"Figures `{g.stem}_<quantity>.png`, quantity: " +
+                      ", ".join(files) + ".", ""]
+        lines += ["| " + " | ".join([md_text(names[g.path].label), "case"] +
+                                    [h for _, h, _, _ in GROUP_KEYS]) + " |",
+                  "|" + "---|" * (2 + len(GROUP_KEYS))]
+        for c in g.cases:
+            lines.append("| " + " | ".join(
+                [md_text(display_value(c.overrides.get(g.path))), md_text(c.name)] +
+                [group_cell(c.summary, k, sc, fmt) for k, _, sc, fmt in GROUP_KEYS]) + " |")
     path = os.path.join(run_dir, "plots", "summary.md")
     tmp = os.path.join(os.path.dirname(path), ".summary.md.tmp")
-    with open(tmp, "w") as f:
+    with open(tmp, "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     os.replace(tmp, path)
     return path
+
+
+def render_sweep(run_dir):
+    """Reads a sweep folder and writes its plots and summary.md; returns the paths."""
+    csv_path = os.path.join(run_dir, "summary.csv")
+    cases_dir = os.path.join(run_dir, "cases")
+    if os.path.isfile(csv_path):
+        cases, paths, keys = read_sweep_csv(csv_path, cases_dir)
+        source = "summary.csv"
+    else:
+        cases, paths, keys = read_sweep_folders(run_dir, cases_dir), [], None
+        source = "the case folders (no summary.csv)"
+    failed = [c.name for c in cases if c.status != "ok"]
+    if failed:
+        print(f"plot: note: {len(failed)} failed case(s) left out of the plots: "
+              f"{', '.join(failed)}", file=sys.stderr)
+    out_dir = os.path.join(run_dir, "plots")
+    os.makedirs(out_dir, exist_ok=True)
+    plotted = [c for c in cases if c.status == "ok" and c.ts is not None]
+    written = plot_sweep(run_dir, [(c.name, c.ts, c.summary) for c in plotted]) if plotted else []
+    names = override_names(paths)
+    groups = find_groups(cases, paths, names)
+    group_files, group_paths = {}, []
+    for g in groups:
+        group_files[g.stem] = plot_group(out_dir, g, names)
+        group_paths += group_files[g.stem].values()
+    remove_stale_groups(out_dir, group_paths)
+    written += group_paths
+    written.append(write_summary_md(run_dir, cases, paths, keys, groups, group_files, names,
+                                    source))
+    return written
 
 
 def main(argv):
@@ -308,21 +746,7 @@ def main(argv):
             summary = read_summary(os.path.join(run_dir, "summary.json"))
             written = plot_run(run_dir, ts, summary)
         else:
-            cases_dir = os.path.join(run_dir, "cases")
-            names = []
-            if os.path.isdir(cases_dir):
-                names = sorted(n for n in os.listdir(cases_dir)
-                               if os.path.isfile(os.path.join(cases_dir, n, "timeseries.csv")))
-            if not names:
-                raise InputError(f"{run_dir}: neither a run folder (no timeseries.csv) nor a "
-                                 f"sweep folder (no cases/*/timeseries.csv)")
-            cases = []
-            for n in names:
-                d = os.path.join(cases_dir, n)
-                cases.append((n, read_timeseries(os.path.join(d, "timeseries.csv")),
-                              read_summary(os.path.join(d, "summary.json"))))
-            written = plot_sweep(run_dir, cases)
-            written.append(write_summary_md(run_dir, cases))
+            written = render_sweep(run_dir)
     except InputError as e:
         print(f"plot: error: {e}", file=sys.stderr)
         return 2

@@ -18,6 +18,7 @@ CATAPULT_PACKAGES=(
     libsimbody-dev coinor-libipopt-dev libeigen3-dev
     libtinyxml2-dev libcli11-dev nlohmann-json3-dev libfmt-dev
     libgtest-dev libbenchmark-dev
+    libopenmpi-dev openmpi-bin
     python3-matplotlib python3-numpy
 )
 

@@ -9,4 +9,10 @@ target_link_libraries(study PUBLIC model nlohmann_json::nlohmann_json fmt::fmt T
 
 add_executable(catapult main.cpp)
 target_link_libraries(catapult PRIVATE study CLI11::CLI11)
+# Sweeps over MPI ranks (study/sweep_mpi.h) when OpenMPI is there.
+if(CATAPULT_WITH_MPI AND MPI_CXX_FOUND)
+  target_sources(catapult PRIVATE sweep_mpi.cpp)
+  target_link_libraries(catapult PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(catapult PRIVATE CATAPULT_HAVE_MPI)
+endif()
 set_target_properties(catapult PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

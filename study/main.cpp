@@ -26,6 +26,9 @@
 #include "study/outputs.h"
 #include "study/study_file.h"
 #include "study/sweep.h"
+#ifdef CATAPULT_HAVE_MPI
+#include "study/sweep_mpi.h"
+#endif
 
 namespace {
 
@@ -186,14 +189,19 @@ void calibratePin(ModelDocument& doc, const ModelSpec& spec, bool quiet) {
 
 // Runs a study's cases (study/sweep.h): exit status 0 when every case ran,
 // 1 when any failed (each recorded in summary.csv with its message).
+// Under an MPI launcher (and built with MPI) the cases go to the ranks
+// (study/sweep_mpi.h) instead of threads.
 int sweepCommand(const std::string& file, const std::string& out, int jobs, bool resume, const std::string& fidelity,
                  bool quiet) {
-    const Study st = readStudy(file);
     SweepOptions o;
     o.out = out.empty() ? "results/" + std::filesystem::path(file).stem().string() : out;
     o.jobs = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
     o.resume = resume;
     o.fidelity = fidelity;
+#ifdef CATAPULT_HAVE_MPI
+    if (launchedUnderMpi()) return mpiSweep(file, o, quiet);
+#endif
+    const Study st = readStudy(file);
     const std::size_t n = st.cases.size();
     if (!quiet)
         o.progress = [&](const std::string& name, const std::string& status, int done) {

@@ -144,37 +144,50 @@ std::string sweepSummaryCsv(const Study& study, const std::string& out) {
     return csv;
 }
 
-SweepResult runSweep(const Study& study, const SweepOptions& o) {
+std::vector<std::size_t> prepareSweep(const Study& study, const SweepOptions& o, SweepResult& result) {
     if (fs::exists(o.out + "/cases") && !o.resume)
         throw InputError(fmt::format("the sweep folder {} already holds cases: give --resume to finish it, or another --out",
                                      o.out));
     fs::create_directories(o.out + "/cases");
-    SweepResult result;
-    std::vector<const StudyCase*> todo;
-    int done = 0;
-    std::mutex mutex;
-    for (const StudyCase& c : study.cases) {
+    std::vector<std::size_t> todo;
+    for (std::size_t i = 0; i < study.cases.size(); ++i) {
+        const StudyCase& c = study.cases[i];
         if (o.resume && recordOf(o.out, c.name) != Record::None) {
             ++result.kept;
-            ++done;
-            if (o.progress) o.progress(c.name, "kept", done);
+            if (o.progress) o.progress(c.name, "kept", result.kept);
             continue;
         }
-        todo.push_back(&c);
+        todo.push_back(i);
     }
+    writeSweepSummary(study, o);
+    return todo;
+}
+
+bool runSweepCase(const Study& study, std::size_t index, const SweepOptions& o) {
+    return runCase(study, study.cases.at(index), o);
+}
+
+void writeSweepSummary(const Study& study, const SweepOptions& o) {
     writeFileAtomic(o.out + "/summary.csv", sweepSummaryCsv(study, o.out));
+}
+
+SweepResult runSweep(const Study& study, const SweepOptions& o) {
+    SweepResult result;
+    std::mutex mutex;
+    const std::vector<std::size_t> todo = prepareSweep(study, o, result);
+    int done = result.kept;
     std::atomic<std::size_t> next{0};
     std::exception_ptr error;  // the first the sweep itself hit (I/O), not a case's
     auto worker = [&] {
         try {
             for (std::size_t i = next++; i < todo.size(); i = next++) {
-                const bool ok = runCase(study, *todo[i], o);
+                const bool ok = runCase(study, study.cases[todo[i]], o);
                 std::lock_guard<std::mutex> lock(mutex);
                 ++done;
                 ++result.ran;
                 if (!ok) ++result.failed;
-                writeFileAtomic(o.out + "/summary.csv", sweepSummaryCsv(study, o.out));
-                if (o.progress) o.progress(todo[i]->name, ok ? "ok" : "failed", done);
+                writeSweepSummary(study, o);
+                if (o.progress) o.progress(study.cases[todo[i]].name, ok ? "ok" : "failed", done);
             }
         } catch (...) {
             std::lock_guard<std::mutex> lock(mutex);

@@ -16,6 +16,7 @@
 /// half-finished case (NAME.partial) is run again.
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "study/study_file.h"
 
@@ -43,5 +44,16 @@ SweepResult runSweep(const Study& study, const SweepOptions& options);
 /// summary.csv's text for the cases recorded under `out` (the study's order;
 /// cases not yet run are left out).
 std::string sweepSummaryCsv(const Study& study, const std::string& out);
+
+// The pieces runSweep is made of, for running the cases elsewhere (MPI ranks):
+/// Prepares options.out (refusing an existing sweep without resume, as
+/// runSweep) and returns the indices of the cases to run; the kept ones are
+/// counted in `result` and reported through options.progress.
+std::vector<std::size_t> prepareSweep(const Study& study, const SweepOptions& options, SweepResult& result);
+/// Runs case `index` into its folder: true if it ran, false if it failed
+/// (recorded in its failed.json). Never throws for a case's own failure.
+bool runSweepCase(const Study& study, std::size_t index, const SweepOptions& options);
+/// Rewrites options.out/summary.csv from what the case folders record.
+void writeSweepSummary(const Study& study, const SweepOptions& options);
 
 }  // namespace catapult

@@ -62,6 +62,13 @@ catapult_test_suite(cli_tests cli
   test_cli.cpp
 )
 add_dependencies(cli_tests catapult)
+# scripts/plot.py on sweep folders made with the catapult binary (the script
+# finds a Python with matplotlib itself).
+add_test(NAME plot_sweep COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/test_plot_sweep.py)
+set_tests_properties(plot_sweep PROPERTIES LABELS cli ENVIRONMENT "CATAPULT_BIN=$<TARGET_FILE:catapult>")
+if(CATAPULT_WITH_MPI AND MPI_CXX_FOUND)
+  target_compile_definitions(cli_tests PRIVATE CATAPULT_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # GCC bug 105593 (see the top-level CMakeLists.txt): Eigen's AVX-512 dense
 # solvers inlined into these files draw a false "'__Y' is used uninitialized".

@@ -142,6 +142,58 @@ TEST(Cli, SweepExitStatus) {
     EXPECT_NE(r.output.find("2 cases"), std::string::npos) << r.output;
 }
 
+#ifdef CATAPULT_TEST_MPIEXEC
+// The same sweep on two MPI ranks and on two threads: the same summary.csv
+// but for the wall times (as root mpirun needs --allow-run-as-root; two
+// ranks on a machine with fewer slots, --oversubscribe).
+TEST(Cli, MpiSweepWritesWhatTheThreadedOneDoes) {
+    const std::string study = scratch("mpi_study.xml").string();
+    std::ofstream(study) << "<study model=\"" << kModel << "\" fidelity=\"reduced\">\n"
+                         << "  <set path=\"simulation@t_end\" value=\"0.4 s\"/>\n"
+                         << "  <case name=\"bar35\"><set path=\"launch_bar@angle\" value=\"35 deg\"/></case>\n"
+                         << "  <case name=\"bar45\"><set path=\"launch_bar@angle\" value=\"45 deg\"/></case>\n"
+                         << "  <case name=\"eps028\"><set path=\"holdback/release_element@fracture_strain\" value=\"0.28\"/></case>\n"
+                         << "</study>\n";
+    const fs::path mpi = scratch("mpi_sweep"), threads = scratch("threaded_sweep");
+    const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
+    // popen's shell runs the launcher; its output comes back as run()'s does.
+    const std::string cmd = std::string(CATAPULT_TEST_MPIEXEC) + " -np 2 --oversubscribe" + root + " " +
+                            CATAPULT_BINARY + " sweep " + study + " --quiet --out " + mpi.string() + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    Result m{-1, ""};
+    std::array<char, 4096> buf{};
+    while (p && fgets(buf.data(), buf.size(), p)) m.output += buf.data();
+    const int rc = p ? pclose(p) : -1;
+    m.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    ASSERT_EQ(m.status, 0) << m.output;
+    ASSERT_EQ(run("sweep " + study + " --quiet --jobs 2 --out " + threads.string()).status, 0);
+    // Column by column, leaving out the wall times.
+    auto table = [](const std::string& path) {
+        std::vector<std::vector<std::string>> rows;
+        std::ifstream f(path);
+        std::string line;
+        while (std::getline(f, line)) {
+            std::vector<std::string> cells;
+            std::stringstream ss(line);
+            std::string cell;
+            while (std::getline(ss, cell, ',')) cells.push_back(cell);
+            rows.push_back(cells);
+        }
+        std::vector<std::size_t> wall;
+        for (std::size_t i = 0; !rows.empty() && i < rows[0].size(); ++i)
+            if (rows[0][i].find("wall_time") != std::string::npos) wall.push_back(i);
+        for (auto& r : rows)
+            for (auto it = wall.rbegin(); it != wall.rend(); ++it)
+                if (*it < r.size()) r.erase(r.begin() + static_cast<long>(*it));
+        return rows;
+    };
+    const auto a = table((mpi / "summary.csv").string()), b = table((threads / "summary.csv").string());
+    ASSERT_EQ(a.size(), 4u);
+    EXPECT_EQ(a, b);
+    for (const char* c : {"bar35", "bar45", "eps028"}) EXPECT_TRUE(fs::exists(mpi / "cases" / c / "summary.json")) << c;
+}
+#endif
+
 TEST(Cli, MissingGearIsRejected) {
     const auto [path, line] = badModel("missing_gear", "<gear name=\"main_right\"", "<gear name=\"main_left\"");
     const Result r = run("check " + path);

@@ -1,0 +1,134 @@
+#include "study/sweep_mpi.h"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <iostream>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include <fmt/format.h>
+
+#include "model/errors.h"
+
+namespace catapult {
+namespace {
+
+constexpr int kRequest = 1, kAnswer = 2;
+
+int envInt(const char* name) {
+    const char* v = std::getenv(name);
+    return v ? std::atoi(v) : 0;
+}
+
+// A worker rank: ask, run, report, until told to stop.
+void work(const Study& study, const SweepOptions& o) {
+    int report[2] = {-1, 0};
+    for (;;) {
+        MPI_Send(report, 2, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
+        int index = -1;
+        MPI_Recv(&index, 1, MPI_INT, 0, kAnswer, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (index < 0) return;
+        report[0] = index;
+        report[1] = runSweepCase(study, static_cast<std::size_t>(index), o) ? 1 : 0;
+    }
+}
+
+}  // namespace
+
+bool launchedUnderMpi() {
+    return std::max({envInt("OMPI_COMM_WORLD_SIZE"), envInt("PMI_SIZE"), envInt("PMIX_SIZE")}) > 1;
+}
+
+int mpiSweep(const std::string& study_file, const SweepOptions& options, bool quiet) {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
+    int rank = 0, size = 1;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    int status = 0;
+    std::optional<Study> study;
+    try {
+        study = readStudy(study_file);
+    } catch (const InputError& e) {
+        if (rank == 0) std::cerr << e.what() << "\n";
+        status = 2;
+    }
+    if (rank != 0) {
+        if (study) work(*study, options);
+        MPI_Finalize();
+        return status;
+    }
+
+    // Rank 0: the folder, then the dispatcher (this thread: all of MPI) and
+    // a local worker (its own thread, fed through `local_next`).
+    SweepResult result;
+    std::vector<std::size_t> todo;
+    if (study) {
+        try {
+            todo = prepareSweep(*study, options, result);
+        } catch (const InputError& e) {
+            std::cerr << e.what() << "\n";
+            status = 2;
+        }
+    }
+    const std::size_t n_cases = study ? study->cases.size() : 0;
+    std::size_t next = 0;
+    int done = result.kept;
+    std::mutex mutex;
+    auto finished = [&](std::size_t index, bool ok) {  // under `mutex`
+        ++done;
+        ++result.ran;
+        if (!ok) ++result.failed;
+        writeSweepSummary(*study, options);
+        if (!quiet) std::cerr << fmt::format("  [{}/{}] {}: {}\n", done, n_cases, study->cases[index].name, ok ? "ok" : "failed");
+    };
+    auto take = [&]() -> int {  // under `mutex`
+        return status == 0 && next < todo.size() ? static_cast<int>(todo[next++]) : -1;
+    };
+    std::thread local([&] {
+        for (;;) {
+            int index;
+            {
+                std::lock_guard<std::mutex> lock(mutex);
+                index = take();
+            }
+            if (index < 0) break;
+            const bool ok = runSweepCase(*study, static_cast<std::size_t>(index), options);
+            std::lock_guard<std::mutex> lock(mutex);
+            finished(static_cast<std::size_t>(index), ok);
+        }
+    });
+    // Answer every worker until each has been told to stop.
+    int stopped = 0;
+    while (stopped < size - 1) {
+        int flag = 0;
+        MPI_Status st;
+        MPI_Iprobe(MPI_ANY_SOURCE, kRequest, MPI_COMM_WORLD, &flag, &st);
+        if (!flag) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            continue;
+        }
+        int report[2];
+        MPI_Recv(report, 2, MPI_INT, st.MPI_SOURCE, kRequest, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        int answer;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (report[0] >= 0) finished(static_cast<std::size_t>(report[0]), report[1] == 1);
+            answer = take();
+        }
+        MPI_Send(&answer, 1, MPI_INT, st.MPI_SOURCE, kAnswer, MPI_COMM_WORLD);
+        if (answer < 0) ++stopped;
+    }
+    local.join();
+    MPI_Finalize();
+    if (status != 0) return status;
+    if (!quiet)
+        std::cout << fmt::format("sweep {} on {} ranks: {} cases ran, {} kept from before, {} failed; {}/summary.csv\n",
+                                 study_file, size, result.ran, result.kept, result.failed, options.out);
+    return result.failed > 0 ? 1 : 0;
+}
+
+}  // namespace catapult
