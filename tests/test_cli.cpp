@@ -124,6 +124,14 @@ TEST(Cli, SweepExitStatus) {
     EXPECT_NE(r.output.find("case 'a'"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(none));
 
+    // Malformed XML: the parser's line.
+    const std::string broken = scratch("broken_study.xml").string();
+    std::ofstream(broken) << "<study model=\"" << kModel << "\">\n  <case name=\"a\">\n</study>\n";
+    r = run("sweep " + broken + " --quiet --out " + none.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(broken + ":"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(none));
+
     const std::string mixed = scratch("mixed_study.xml").string();
     std::ofstream(mixed) << "<study model=\"" << kModel << "\" fidelity=\"reduced\">\n"
                          << "  <set path=\"simulation@t_end\" value=\"0.2 s\"/>\n"
