@@ -162,6 +162,23 @@ TEST(FePinLaunch, TheHoldbackReleasesWhenThePinBreaksLaterForATougherPin) {
     EXPECT_LT(times[1], times[2]);
 }
 
+// A 40° launch bar loads the nose gear after the release beyond what its
+// two FE tyres carry: the run stops, naming the tyre, the element, the time,
+// the tyre's load and how far it was pressed (README, known limits).
+TEST(FeLaunch, ASteepBarCrushesTheNoseTyresAndTheRunSaysHowFar) {
+    const ModelSpec spec = loadModel(kModel, {"simulation@fidelity=full", "simulation@t_end=0.45 s", "launch_bar@angle=40 deg"});
+    try {
+        runLaunch(spec);
+        ADD_FAILURE() << "the 40 deg launch ran through";
+    } catch (const RunError& e) {
+        const std::string m = e.what();
+        std::printf("[ figures  ] %s\n", m.c_str());
+        for (const char* part : {"gear nose tyre", "rubber element", "inverted", " at t = 0.", "kN on the deck",
+                                 "% of its section height", "crushed towards its rim"})
+            EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
+    }
+}
+
 // The full launch (FE tyres, FE pin) against the reduced one whose analytic
 // tyres follow the FE tyres' static curves (what `catapult calibrate`
 // writes) and whose release element follows the FE pin's pull:

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <random>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -322,8 +323,15 @@ void FeTyre::evaluateForces(double dt) {
     status_.min_det_F_element = r.min_det_F_element;
     if (r.min_det_F <= 0.0) {
         std::ostringstream m;
+        // What the tyre was doing: its load and how far its wheel had come
+        // down (the centre's height over the flat deck), in its section height.
+        const double section = p_.geometry.outer_radius - p_.geometry.rim_radius;
+        const double pressed = (p_.geometry.outer_radius - rim_.p.z()) / section;
         m << p_.name << ": rubber element " << r.min_det_F_element << " inverted (det F = " << r.min_det_F
-          << ") at t = " << status_.time << " s";
+          << ") at t = " << status_.time << " s, carrying " << std::fixed << std::setprecision(1)
+          << 1e-3 * status_.deck_load << " kN on the deck with its wheel down by " << std::setprecision(0)
+          << 100.0 * pressed << " % of its section height"
+          << (pressed > 0.6 ? " (crushed towards its rim: more load than the tyre carries)" : "");
         throw std::runtime_error(m.str());
     }
     if (relax_damping_ > 0)
