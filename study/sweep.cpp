@@ -100,49 +100,71 @@ bool runCase(const Study& study, const StudyCase& c, const SweepOptions& o) {
 
 }  // namespace
 
-std::string sweepSummaryCsv(const Study& study, const std::string& out) {
-    static const std::vector<std::string> kContract = {
-        "release_time_s", "stroke_end_time_s", "liftoff_time_s", "end_speed_mps", "stroke_length_m",
-        "max_nlg_force_N", "max_mlg_force_N", "max_nlg_stroke_m", "min_pitch_deg_first_1s",
-        "max_pitch_rate_dps_after_stroke_end", "pitch_deg_end", "energy_residual", "fidelity", "wall_time_s"};
-    struct Row {
-        const StudyCase* c;
-        Record record;
-        Json summary;
-        std::string message;
-    };
-    std::vector<Row> rows;
-    std::vector<std::string> keys = kContract;
-    for (const StudyCase& c : study.cases) {
-        const Record rec = recordOf(out, c.name);
-        if (rec == Record::None) continue;
-        Row row{&c, rec, Json::object(), ""};
-        if (rec == Record::Ok) {
-            row.summary = readJson(caseDir(out, c.name) + "/summary.json");
-            for (const auto& [k, v] : row.summary.items())
-                if (!v.is_array() && std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
-        } else {
-            row.message = readJson(caseDir(out, c.name) + "/failed.json").value("message", "");
-        }
-        rows.push_back(std::move(row));
+namespace {
+
+const std::vector<std::string> kContractKeys = {
+    "release_time_s", "stroke_end_time_s", "liftoff_time_s", "end_speed_mps", "stroke_length_m",
+    "max_nlg_force_N", "max_mlg_force_N", "max_nlg_stroke_m", "min_pitch_deg_first_1s",
+    "max_pitch_rate_dps_after_stroke_end", "pitch_deg_end", "energy_residual", "fidelity", "wall_time_s"};
+
+}  // namespace
+
+struct SweepSummary::Row {
+    bool ok = false;
+    Json summary = Json::object();
+    std::string message;
+};
+
+SweepSummary::SweepSummary(const Study& study, std::string out) : study_(study), out_(std::move(out)) {
+    rows_.resize(study.cases.size());
+    for (std::size_t i = 0; i < study.cases.size(); ++i) record(i);
+}
+
+SweepSummary::~SweepSummary() = default;
+
+void SweepSummary::record(std::size_t index) {
+    const std::string& name = study_.cases.at(index).name;
+    const Record rec = recordOf(out_, name);
+    rows_[index].reset();
+    if (rec == Record::None) return;
+    Row row;
+    row.ok = rec == Record::Ok;
+    if (row.ok) {
+        row.summary = readJson(caseDir(out_, name) + "/summary.json");
+    } else {
+        row.message = readJson(caseDir(out_, name) + "/failed.json").value("message", "");
     }
+    rows_[index] = std::make_unique<Row>(std::move(row));
+}
+
+std::string SweepSummary::csv() const {
+    std::vector<std::string> keys = kContractKeys;
+    for (const auto& r : rows_)
+        if (r)
+            for (const auto& [k, v] : r->summary.items())
+                if (!v.is_array() && std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     std::string csv = "case,status,message";
-    for (const std::string& p : study.paths) csv += "," + field(p);
+    for (const std::string& p : study_.paths) csv += "," + field(p);
     for (const std::string& k : keys) csv += "," + field(k);
     csv += "\n";
-    for (const Row& r : rows) {
+    for (std::size_t i = 0; i < rows_.size(); ++i) {
+        if (!rows_[i]) continue;  // not run yet
+        const Row& r = *rows_[i];
+        const StudyCase& c = study_.cases[i];
         std::map<std::string, std::string> values;
-        for (const std::string& o : r.c->overrides) {
+        for (const std::string& o : c.overrides) {
             const std::size_t eq = o.find('=');
             values[o.substr(0, eq)] = o.substr(eq + 1);  // the last one of a path wins, as in the model
         }
-        csv += field(r.c->name) + "," + (r.record == Record::Ok ? "ok" : "failed") + "," + field(r.message);
-        for (const std::string& p : study.paths) csv += "," + field(values.count(p) ? values[p] : "");
+        csv += field(c.name) + "," + (r.ok ? "ok" : "failed") + "," + field(r.message);
+        for (const std::string& p : study_.paths) csv += "," + field(values.count(p) ? values[p] : "");
         for (const std::string& k : keys) csv += "," + field(r.summary.contains(k) ? text(r.summary[k]) : "");
         csv += "\n";
     }
     return csv;
 }
+
+void SweepSummary::write() const { writeFileAtomic(out_ + "/summary.csv", csv()); }
 
 std::vector<std::size_t> prepareSweep(const Study& study, const SweepOptions& o, SweepResult& result) {
     if (fs::exists(o.out + "/cases") && !o.resume)
@@ -159,7 +181,6 @@ std::vector<std::size_t> prepareSweep(const Study& study, const SweepOptions& o,
         }
         todo.push_back(i);
     }
-    writeSweepSummary(study, o);
     return todo;
 }
 
@@ -167,14 +188,13 @@ bool runSweepCase(const Study& study, std::size_t index, const SweepOptions& o) 
     return runCase(study, study.cases.at(index), o);
 }
 
-void writeSweepSummary(const Study& study, const SweepOptions& o) {
-    writeFileAtomic(o.out + "/summary.csv", sweepSummaryCsv(study, o.out));
-}
 
 SweepResult runSweep(const Study& study, const SweepOptions& o) {
     SweepResult result;
     std::mutex mutex;
     const std::vector<std::size_t> todo = prepareSweep(study, o, result);
+    SweepSummary summary(study, o.out);  // the kept cases' records, read once
+    summary.write();
     int done = result.kept;
     std::atomic<std::size_t> next{0};
     std::exception_ptr error;  // the first the sweep itself hit (I/O), not a case's
@@ -186,7 +206,8 @@ SweepResult runSweep(const Study& study, const SweepOptions& o) {
                 ++done;
                 ++result.ran;
                 if (!ok) ++result.failed;
-                writeSweepSummary(study, o);
+                summary.record(todo[i]);
+                summary.write();
                 if (o.progress) o.progress(study.cases[todo[i]].name, ok ? "ok" : "failed", done);
             }
         } catch (...) {

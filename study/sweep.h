@@ -15,6 +15,7 @@
 /// summary.json, or failed.json) are kept and only the rest run; a
 /// half-finished case (NAME.partial) is run again.
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -41,19 +42,38 @@ struct SweepResult {
 /// any existing cases/ folder).
 SweepResult runSweep(const Study& study, const SweepOptions& options);
 
-/// summary.csv's text for the cases recorded under `out` (the study's order;
-/// cases not yet run are left out).
-std::string sweepSummaryCsv(const Study& study, const std::string& out);
+/// summary.csv of a sweep folder, kept in memory so that each case's record
+/// (its summary.json or failed.json) is read once, when it ends, and not
+/// again at every other case's end: the cases in the study's order, those not
+/// run yet left out.
+class SweepSummary {
+public:
+    /// Reads the records of the cases `out` already holds.
+    SweepSummary(const Study& study, std::string out);
+    ~SweepSummary();
+    SweepSummary(const SweepSummary&) = delete;
+    SweepSummary& operator=(const SweepSummary&) = delete;
+    /// (Re)reads case `index`'s record, after it has ended.
+    void record(std::size_t index);
+    std::string csv() const;
+    /// Writes out/summary.csv atomically (temporary name, then rename).
+    void write() const;
+
+private:
+    struct Row;
+    const Study& study_;
+    std::string out_;
+    std::vector<std::unique_ptr<Row>> rows_;
+};
 
 // The pieces runSweep is made of, for running the cases elsewhere (MPI ranks):
 /// Prepares options.out (refusing an existing sweep without resume, as
 /// runSweep) and returns the indices of the cases to run; the kept ones are
-/// counted in `result` and reported through options.progress.
+/// counted in `result` and reported through options.progress. (summary.csv
+/// is the caller's: SweepSummary.)
 std::vector<std::size_t> prepareSweep(const Study& study, const SweepOptions& options, SweepResult& result);
 /// Runs case `index` into its folder: true if it ran, false if it failed
 /// (recorded in its failed.json). Never throws for a case's own failure.
 bool runSweepCase(const Study& study, std::size_t index, const SweepOptions& options);
-/// Rewrites options.out/summary.csv from what the case folders record.
-void writeSweepSummary(const Study& study, const SweepOptions& options);
 
 }  // namespace catapult

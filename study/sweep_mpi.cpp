@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
@@ -74,6 +75,11 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
             status = 2;
         }
     }
+    std::unique_ptr<SweepSummary> summary;
+    if (study && status == 0) {
+        summary = std::make_unique<SweepSummary>(*study, options.out);
+        summary->write();
+    }
     const std::size_t n_cases = study ? study->cases.size() : 0;
     std::size_t next = 0;
     int done = result.kept;
@@ -82,7 +88,8 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
         ++done;
         ++result.ran;
         if (!ok) ++result.failed;
-        writeSweepSummary(*study, options);
+        summary->record(index);
+        summary->write();
         if (!quiet) std::cerr << fmt::format("  [{}/{}] {}: {}\n", done, n_cases, study->cases[index].name, ok ? "ok" : "failed");
     };
     auto take = [&]() -> int {  // under `mutex`

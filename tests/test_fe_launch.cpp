@@ -128,7 +128,7 @@ TEST(FeLaunch, MirrorImageTyresGiveTheLaunchOfIntegratingEveryTyre) {
 // load the pin held then; a tougher pin (larger ε_m) holds on longer and to
 // a larger stretch: the release times grow over ε_m = 0.28, 0.30, 0.32.
 TEST(FePinLaunch, TheHoldbackReleasesWhenThePinBreaksLaterForATougherPin) {
-    std::vector<double> times, loads;
+    std::vector<double> times;
     for (const char* eps : {"0.28", "0.30", "0.32"}) {
         const ModelSpec spec = loadModel(kModel, {"simulation@fidelity=full", "simulation@t_end=0.37 s",
                                                   std::string("holdback/release_element@fracture_strain=") + eps});
@@ -143,10 +143,15 @@ TEST(FePinLaunch, TheHoldbackReleasesWhenThePinBreaksLaterForATougherPin) {
         EXPECT_LT(t, 0.5);
         ASSERT_TRUE(r.summary.at("pin_separation_time_s").has_value()) << "the pin broke through";
         EXPECT_GE(*r.summary.at("pin_separation_time_s"), t);
-        // After the pin has let go the holdback carries nothing.
+        // After the pin has let go the holdback carries nothing: the bar's
+        // force is ramped out over 100 FE steps (2 µs each from necking on)
+        // and the next coupling step (0.1 ms) holds zero, so 1 ms on.
         const auto hb = r.series.column("holdback_force_N"), ts = r.series.column("t_s");
-        for (std::size_t i = 0; i < ts.size(); ++i)
-            if (ts[i] > *r.summary.at("pin_separation_time_s") + 0.005) EXPECT_EQ(hb[i], 0.0) << ts[i];
+        for (std::size_t i = 0; i < ts.size(); ++i) {
+            if (ts[i] > *r.summary.at("pin_separation_time_s") + 1e-3) {
+                EXPECT_EQ(hb[i], 0.0) << ts[i];
+            }
+        }
         std::printf("[ figures  ] eps_m %s: release %.5f s holding %.1f kN (peak %.1f kN), broken through %.5f s, "
                     "added mass %.1f kg then %.1f kg from necking on (%.4f s), pin %.2f s of wall, its energy "
                     "residual %.1e\n",
@@ -156,7 +161,6 @@ TEST(FePinLaunch, TheHoldbackReleasesWhenThePinBreaksLaterForATougherPin) {
                     *r.summary.at("pin_energy_residual"));
         EXPECT_LT(*r.summary.at("pin_energy_residual"), 1e-3);
         times.push_back(t);
-        loads.push_back(F);
     }
     EXPECT_LT(times[0], times[1]);
     EXPECT_LT(times[1], times[2]);

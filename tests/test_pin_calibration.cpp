@@ -20,6 +20,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/model_input_errors.h"
+
 #include "model/errors.h"
 #include "model/fe_pin.h"
 #include "model/reader.h"
@@ -258,12 +260,8 @@ TEST(PinCalibrationKey, TheHashNamesThePinWithoutItsFractureStrain) {
 
 // --- The rows in the model file -------------------------------------------
 
-std::string defaultText() {
-    std::ifstream in(kModel);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
+using namespace test_models;  // defaultText, lineOf, expectInputError
+
 
 // The default model with its release element rows replaced by `rows`
 // (written just before <fe_pin>).
@@ -276,23 +274,6 @@ std::string withRows(const std::string& rows) {
     return text;
 }
 
-int lineOf(const std::string& text, const std::string& needle) {
-    const std::size_t at = text.find(needle);
-    EXPECT_NE(at, std::string::npos) << "'" << needle << "' is not in the text";
-    return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(at, text.size())), '\n'));
-}
-
-void expectInputError(const std::string& text, int line, const std::vector<std::string>& fragments) {
-    try {
-        readModel(ModelDocument::parse(text, "bad.xml"));
-        ADD_FAILURE() << "no InputError; expected one at line " << line;
-    } catch (const InputError& e) {
-        const std::string m = e.what();
-        EXPECT_EQ(e.line, line) << m;
-        EXPECT_EQ(m.rfind("bad.xml:" + std::to_string(line) + ": error: ", 0), 0u) << m;
-        for (const std::string& f : fragments) EXPECT_NE(m.find(f), std::string::npos) << "'" << f << "' not in: " << m;
-    }
-}
 
 const std::string kGoodRows =
     "<pull_point elongation=\"0 mm\" force=\"0 kN\"/>\n"

@@ -305,7 +305,6 @@ double FePin::preload(double force) {
     // kinetic damping (every velocity zeroed when the kinetic energy has
     // passed a peak) until the grip's resistance balances it.
     const double target = force * section_;
-    const double ramp_keep = release_ramp_;
     auto kinetic = [&] {
         double ke = 0;
         for (std::size_t i = 0; i < x_.size(); ++i) ke += 0.5 * m_[i] * v_[i].squaredNorm();
@@ -347,7 +346,6 @@ double FePin::preload(double force) {
     for (auto& v : v_) v.setZero();
     ug_v_ = 0;
     d_ = u_ + target / k_bar_;
-    release_ramp_ = ramp_keep;
     evaluate();
     // Books from here: what is stored counts as work already done.
     internal_work_ = elastic_;

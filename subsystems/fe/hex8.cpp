@@ -27,14 +27,6 @@ void scatterAdd(const std::array<int, 8>& c, const NodeArray& fe, std::vector<Ve
     for (int a = 0; a < 8; ++a) f[c[a]] += fe[a];
 }
 
-// cof F = det F · F⁻ᵀ, columns f₁×f₂, f₂×f₀, f₀×f₁ of the columns fᵢ of F.
-Matrix3d cofactor(const Matrix3d& F) {
-    Matrix3d cof;
-    cof.col(0) = F.col(1).cross(F.col(2));
-    cof.col(1) = F.col(2).cross(F.col(0));
-    cof.col(2) = F.col(0).cross(F.col(1));
-    return cof;
-}
 
 double minCornerDetF(const NodeArray& xe, const std::array<double, 8>& inv_det0) {
     double m = std::numeric_limits<double>::infinity();
@@ -896,21 +888,7 @@ double Hex8Block::characteristicLength(int e, const std::vector<Vector3d>& x) co
     checkSize(x.size(), "x");
     NodeArray xe;
     gather(conn_[e], x, xe);
-    // ∫∇ₓNₐ dv = Σ_g cof(∂x/∂ξ)_g·∂Nₐ/∂ξ(g) and v = Σ_g det(∂x/∂ξ)_g, both
-    // exact with 2×2×2 Gauss points for the trilinear shape.
-    const NaturalTables& t = naturalTables();
-    std::array<Vector3d, 8> grad_integral;
-    grad_integral.fill(Vector3d::Zero());
-    double v = 0.0;
-    for (int g = 0; g < 8; ++g) {
-        const Matrix3d Jx = gradientOf(xe, t.grad_gp[g]);
-        const Matrix3d cof = cofactor(Jx);
-        v += Jx.col(0).dot(cof.col(0));
-        for (int a = 0; a < 8; ++a) grad_integral[a].noalias() += cof * t.grad_gp[g][a];
-    }
-    double sum = 0.0;
-    for (const Vector3d& b : grad_integral) sum += b.squaredNorm();
-    return v / std::sqrt(2.0 * sum);
+    return brick::characteristicLength(xe);
 }
 
 Hex8Length Hex8Block::minCharacteristicLength(const std::vector<Vector3d>& x) const {

@@ -86,4 +86,33 @@ inline double cornerTriple(const NodeArray& xe, int a) {
     return e0.dot(e1.cross(e2));
 }
 
+// cof F = det F · F⁻ᵀ, columns f₁×f₂, f₂×f₀, f₀×f₁ of the columns fᵢ of F.
+inline Eigen::Matrix3d cofactor(const Eigen::Matrix3d& F) {
+    Eigen::Matrix3d cof;
+    cof.col(0) = F.col(1).cross(F.col(2));
+    cof.col(1) = F.col(2).cross(F.col(0));
+    cof.col(2) = F.col(0).cross(F.col(1));
+    return cof;
+}
+
+// The element's characteristic length for Eq. 5 in the configuration xe,
+// L = v/√(2·Σₐ|∫∇ₓNₐ dv|²) (hex8.h, Hex8Block::characteristicLength):
+// ∫∇ₓNₐ dv = Σ_g cof(∂x/∂ξ)_g·∂Nₐ/∂ξ(g) and v = Σ_g det(∂x/∂ξ)_g, both exact
+// with 2×2×2 Gauss points for the trilinear shape.
+inline double characteristicLength(const NodeArray& xe) {
+    const NaturalTables& t = naturalTables();
+    std::array<Eigen::Vector3d, 8> grad_integral;
+    grad_integral.fill(Eigen::Vector3d::Zero());
+    double v = 0.0;
+    for (int g = 0; g < 8; ++g) {
+        const Eigen::Matrix3d Jx = gradientOf(xe, t.grad_gp[g]);
+        const Eigen::Matrix3d cof = cofactor(Jx);
+        v += Jx.col(0).dot(cof.col(0));
+        for (int a = 0; a < 8; ++a) grad_integral[a].noalias() += cof * t.grad_gp[g][a];
+    }
+    double sum = 0.0;
+    for (const Eigen::Vector3d& b : grad_integral) sum += b.squaredNorm();
+    return v / std::sqrt(2.0 * sum);
+}
+
 }  // namespace catapult::fe::brick

@@ -274,24 +274,7 @@ double PlasticHex8Block::characteristicLength(int e, const std::vector<Vector3d>
     checkSize(x.size(), static_cast<std::size_t>(node_count_), "x");
     NodeArray xe;
     gatherRelative(conn_[e], x, xe);
-    // ∫∇ₓNₐ dv = Σ_g cof(∂x/∂ξ)_g·∂Nₐ/∂ξ(g) and v = Σ_g det(∂x/∂ξ)_g, both
-    // exact with 2×2×2 Gauss points for the trilinear shape.
-    const NaturalTables& t = naturalTables();
-    std::array<Vector3d, 8> grad_integral;
-    grad_integral.fill(Vector3d::Zero());
-    double v = 0.0;
-    for (int g = 0; g < 8; ++g) {
-        const Matrix3d Jx = gradientOf(xe, t.grad_gp[g]);
-        Matrix3d cof;
-        cof.col(0) = Jx.col(1).cross(Jx.col(2));
-        cof.col(1) = Jx.col(2).cross(Jx.col(0));
-        cof.col(2) = Jx.col(0).cross(Jx.col(1));
-        v += Jx.col(0).dot(cof.col(0));
-        for (int a = 0; a < 8; ++a) grad_integral[a].noalias() += cof * t.grad_gp[g][a];
-    }
-    double sum = 0.0;
-    for (const Vector3d& b : grad_integral) sum += b.squaredNorm();
-    return v / std::sqrt(2.0 * sum);
+    return brick::characteristicLength(xe);
 }
 
 Matrix3d PlasticHex8Block::meanDeformationGradient(int e, const std::vector<Vector3d>& x) const {

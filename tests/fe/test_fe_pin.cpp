@@ -231,7 +231,7 @@ TEST(FePin, NeckedPinPulledSlowlyPeaksAtTheNecksTensileLoadAndBreaks) {
     ASSERT_GT(r.fail_u, 0);
     EXPECT_GT(r.fail_u, r.peak_u);  // it necks first, then breaks
     EXPECT_TRUE(pin.separated());
-    EXPECT_LT(std::abs(r.residual), 1e-3 * r.work);
+    EXPECT_LT(std::abs(r.residual), 1e-3 * r.work);  // measured 2.3e-4: the central difference's and the removal's
 }
 
 // Localisation: the elongation at which the first element fails depends on

@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/fe/box_mesh.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -27,52 +29,13 @@ namespace {
 
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
-using Nodes = std::vector<Vector3d>;
+using test_meshes::Nodes;
 
-// A structured box mesh, node (i, j, k) at index i + (nx+1)(j + (ny+1)k).
-struct Mesh {
-    int nx = 0, ny = 0, nz = 0;
-    Nodes X;
-    std::vector<std::array<int, 8>> conn;
-    std::vector<bool> boundary;
-    int id(int i, int j, int k) const { return i + (nx + 1) * (j + (ny + 1) * k); }
-};
-
-Mesh boxMesh(int nx, int ny, int nz, const Vector3d& size) {
-    Mesh m;
-    m.nx = nx;
-    m.ny = ny;
-    m.nz = nz;
-    for (int k = 0; k <= nz; ++k)
-        for (int j = 0; j <= ny; ++j)
-            for (int i = 0; i <= nx; ++i) {
-                m.X.push_back(Vector3d(size.x() * i / nx, size.y() * j / ny, size.z() * k / nz));
-                m.boundary.push_back(i == 0 || i == nx || j == 0 || j == ny || k == 0 || k == nz);
-            }
-    for (int k = 0; k < nz; ++k)
-        for (int j = 0; j < ny; ++j)
-            for (int i = 0; i < nx; ++i)
-                m.conn.push_back({m.id(i, j, k), m.id(i + 1, j, k), m.id(i + 1, j + 1, k), m.id(i, j + 1, k),
-                                  m.id(i, j, k + 1), m.id(i + 1, j, k + 1), m.id(i + 1, j + 1, k + 1),
-                                  m.id(i, j + 1, k + 1)});
-    return m;
-}
-
-// Deterministic irregular offsets in [−1, 1]³, different for every node.
-Vector3d wobble(int i) {
-    return Vector3d(std::sin(12.9898 * i + 1.0), std::sin(78.233 * i + 2.0), std::sin(37.719 * i + 3.0));
-}
-
-void distort(Mesh& m, double amplitude, bool interior_only) {
-    for (std::size_t i = 0; i < m.X.size(); ++i)
-        if (!interior_only || !m.boundary[i]) m.X[i] += amplitude * wobble(static_cast<int>(i));
-}
-
-Nodes mapped(const Nodes& X, const Matrix3d& F, const Vector3d& c = Vector3d::Zero()) {
-    Nodes x;
-    for (const Vector3d& p : X) x.push_back(F * p + c);
-    return x;
-}
+using test_meshes::boxMesh;
+using test_meshes::distort;
+using test_meshes::mapped;
+using test_meshes::Mesh;
+using test_meshes::wobble;
 
 Nodes zeros(std::size_t n) { return Nodes(n, Vector3d::Zero()); }
 

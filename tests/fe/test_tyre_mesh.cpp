@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/fe/hex_measures.h"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -56,52 +58,7 @@ double radius(const Eigen::Vector3d& p) {
     return std::hypot(p.x(), p.y());
 }
 
-// Local corner signs (ξ, η, ζ) of the FE engine's hexahedron numbering.
-constexpr int kSign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                             {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-
-int cornerWithSigns(int sx, int sy, int sz) {
-    for (int a = 0; a < 8; ++a)
-        if (kSign[a][0] == sx && kSign[a][1] == sy && kSign[a][2] == sz) return a;
-    return -1;
-}
-
-// At a corner of a trilinear hexahedron ∂x/∂ξ is half the ξ-edge through that
-// corner, so det J = det[e_ξ, e_η, e_ζ]/8 with the edges taken from − to +.
-std::vector<double> cornerJacobians(const std::vector<Eigen::Vector3d>& x,
-                                    const std::array<int, 8>& h) {
-    std::vector<double> dets;
-    for (int a = 0; a < 8; ++a) {
-        const int sx = kSign[a][0], sy = kSign[a][1], sz = kSign[a][2];
-        Eigen::Matrix3d E;
-        E.col(0) = x[h[cornerWithSigns(1, sy, sz)]] - x[h[cornerWithSigns(-1, sy, sz)]];
-        E.col(1) = x[h[cornerWithSigns(sx, 1, sz)]] - x[h[cornerWithSigns(sx, -1, sz)]];
-        E.col(2) = x[h[cornerWithSigns(sx, sy, 1)]] - x[h[cornerWithSigns(sx, sy, -1)]];
-        dets.push_back(E.determinant() / 8.0);
-    }
-    return dets;
-}
-
-// Volume of a trilinear hexahedron: det J is of degree ≤ 2 in each local
-// coordinate, so 2×2×2 Gauss points integrate it exactly.
-double hexVolume(const std::vector<Eigen::Vector3d>& x, const std::array<int, 8>& h) {
-    const double g = 1.0 / std::sqrt(3.0);
-    double v = 0;
-    for (double xi : {-g, g})
-        for (double eta : {-g, g})
-            for (double zeta : {-g, g}) {
-                Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
-                for (int a = 0; a < 8; ++a) {
-                    const double fx = 1 + kSign[a][0] * xi, fy = 1 + kSign[a][1] * eta,
-                                 fz = 1 + kSign[a][2] * zeta;
-                    J.col(0) += x[h[a]] * (kSign[a][0] * fy * fz / 8);
-                    J.col(1) += x[h[a]] * (kSign[a][1] * fx * fz / 8);
-                    J.col(2) += x[h[a]] * (kSign[a][2] * fx * fy / 8);
-                }
-                v += J.determinant();
-            }
-    return v;
-}
+using namespace test_meshes;  // kSign, cornerWithSigns, cornerJacobians, hexVolume
 
 double meshRubberVolume(const TyreMesh& m) {
     double v = 0;
@@ -229,7 +186,7 @@ TEST(TyreMeshSection, ThickBeadsNarrowTheRimClosureAndTaperIntoTheSidewall) {
     EXPECT_LT(thickness(2), thickness(1));
     EXPECT_NEAR(thickness(2), 0.008, 0.001);
     for (const auto& h : m.hexahedra)
-        for (double d : cornerJacobians(m.nodes, h)) ASSERT_GT(d, 0.0);
+        for (const Corner& c : cornerJacobians(m.nodes, h)) ASSERT_GT(c.det, 0.0);
 }
 
 TEST(TyreMeshSection, ClosedFormVolumesMatchQuadrature) {
@@ -262,7 +219,7 @@ TEST(TyreMesh, EveryCornerJacobianIsPositive) {
             const TyreMesh m = generateTyreMesh(withCounts(base, c[0], c[1], c[2]));
             double smallest = std::numeric_limits<double>::infinity();
             for (const auto& h : m.hexahedra)
-                for (double d : cornerJacobians(m.nodes, h)) smallest = std::min(smallest, d);
+                for (const Corner& c : cornerJacobians(m.nodes, h)) smallest = std::min(smallest, c.det);
             EXPECT_GT(smallest, 0.0)
                 << "R " << base.outer_radius << ", counts " << c[0] << "x" << c[1] << "x" << c[2];
         }
