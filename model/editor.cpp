@@ -406,6 +406,12 @@ std::string ModelDocument::get(const std::string& path) const {
     return defaultText(r);
 }
 
+const schema::Attribute& ModelDocument::attribute(const std::string& path) const {
+    const Resolved r = resolve(*xml_, name_, path, "path '" + path + "'");
+    if (!r.attribute) throw InputError(name_, 0, "path '" + path + "' names an element, not an attribute (write ELEMENT@ATTRIBUTE)");
+    return *r.attribute;
+}
+
 void ModelDocument::set(const std::string& path, const std::string& value) {
     edit(path, value, "path '" + path + "'");
 }

@@ -23,6 +23,10 @@ namespace tinyxml2 {
 class XMLDocument;
 }
 
+namespace catapult::schema {
+struct Attribute;
+}
+
 namespace catapult {
 
 /// A model file: its raw text and the XML parse of that text. Edits change
@@ -50,6 +54,11 @@ public:
     /// the element as XML. Throws InputError for a path the schema does not
     /// know or the file does not have.
     std::string get(const std::string& path) const;
+
+    /// The schema's entry for the attribute at `path` (its kind, display
+    /// unit, dimension and range), for tools that work on a value by path.
+    /// Throws InputError as get() does, and for a path that names an element.
+    const schema::Attribute& attribute(const std::string& path) const;
 
     /// Writes `value` (as given, e.g. "45deg") to the attribute at `path`
     /// after checking it against the schema (unit dimension, range, choices).

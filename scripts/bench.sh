@@ -2,7 +2,8 @@
 # Times the default reduced-fidelity launch as a whole process (start-up,
 # model reading, assembly, the run, the outputs): 5 runs, min and median wall
 # time, then the run's own figures from summary.json and the rates derived
-# from them. Extra arguments go to `catapult run`. Then the FE kernels'
+# from them. Extra arguments go to `catapult run`. Then a sweep (Table 2),
+# the ready optimisation (pitch_rate.xml), the FE kernels'
 # Google Benchmarks (ns per element per evaluation), and with
 # CATAPULT_BENCH_FULL=1 one full-fidelity launch with its FE/Simbody split
 # (CATAPULT_BENCH_FULL_T_END=T: only up to T seconds).
@@ -144,6 +145,27 @@ print(f"  2 MPI ranks {tm:.2f} s (best of 3), of which {startup:.2f} s the launc
       f"{per * 1e3:+.1f} ms per case against 2 threads, {per / case * 100:+.1f} % of a case's run time")
 PY
 fi
+
+# The ready optimisation (data/studies/pitch_rate.xml) on the reduced model,
+# two jobs, without its full-fidelity verification run: Ipopt's status, the
+# launches it took and the wall time (the target: at most 150 launches, under
+# 60 s on two cores).
+echo
+echo "optimisation data/studies/pitch_rate.xml (reduced, 2 jobs, no verification run):"
+rm -rf "$tmp/opt_run"
+t0=$(date +%s.%N)
+build/catapult optimize data/studies/pitch_rate.xml --jobs 2 --verify none --quiet --out "$tmp/opt_run" >/dev/null 2>&1 || true
+t1=$(date +%s.%N)
+"$CATAPULT_PYTHON" - "$tmp/opt_run/result.json" "$t0" "$t1" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+wall = float(sys.argv[3]) - float(sys.argv[2])
+x = ", ".join(f"{v['path']} = {v['optimum']:.4g} {v['unit']}" for v in r["variables"])
+print(f"  Ipopt {r['status']}: {r['evaluations']} launches, {r['iterations']} iterations, {wall:.1f} s wall ({r['wall_time_s']:.1f} s in the optimiser)")
+print(f"  optimum: {x}")
+for c in r["constraints"]:
+    print(f"  {c['metric']} = {c.get('value', float('nan')):.6g} {c['unit']} (upper {c['upper']}, active {c.get('active')})")
+PY
 
 if [[ -x build/bench_fe ]]; then
     echo

@@ -1,11 +1,15 @@
 add_library(study STATIC
+  fd_nlp.cpp
   launch.cpp
+  optimization_file.cpp
+  optimize.cpp
   outputs.cpp
+  run_metrics.cpp
   stepper.cpp
   study_file.cpp
   sweep.cpp
 )
-target_link_libraries(study PUBLIC model nlohmann_json::nlohmann_json fmt::fmt Threads::Threads tinyxml2::tinyxml2)
+target_link_libraries(study PUBLIC model nlohmann_json::nlohmann_json fmt::fmt Threads::Threads tinyxml2::tinyxml2 PkgConfig::IPOPT)
 
 add_executable(catapult main.cpp)
 target_link_libraries(catapult PRIVATE study CLI11::CLI11)

@@ -22,7 +22,10 @@
 #include "model/fe_pin.h"
 #include "model/fe_tyres.h"
 #include "model/reader.h"
+#include "model/units.h"
 #include "study/launch.h"
+#include "study/optimization_file.h"
+#include "study/optimize.h"
 #include "study/outputs.h"
 #include "study/study_file.h"
 #include "study/sweep.h"
@@ -214,6 +217,30 @@ int sweepCommand(const std::string& file, const std::string& out, int jobs, bool
     return r.failed > 0 ? 1 : 0;
 }
 
+// Runs an optimisation study (study/optimize.h): exit status 0 when Ipopt
+// converged (to its tolerance or its acceptable one) and the verification
+// run ran, 1 otherwise, with Ipopt's status on stderr and in result.json.
+int optimizeCommand(const std::string& file, const std::string& out, int jobs, const std::string& fidelity,
+                    const std::string& verify, bool quiet) {
+    const OptimizationStudy st = readOptimization(file);
+    OptimizeOptions o;
+    o.out = out.empty() ? "results/" + std::filesystem::path(file).stem().string() : out;
+    o.jobs = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
+    o.fidelity = fidelity;
+    o.verify = verify;
+    o.progress = !quiet;
+    const OptimizeResult r = runOptimization(st, o);
+    const bool ok = r.nlp.success && r.verify_error.empty();
+    if (!r.nlp.success)
+        std::cerr << fmt::format("catapult: optimisation did not converge: Ipopt {} ({}): {}\n", r.nlp.status_name,
+                                 r.nlp.status, r.nlp.status_message);
+    if (!r.verify_error.empty()) std::cerr << "catapult: the verification run of the optimum failed: " << r.verify_error << "\n";
+    if (!quiet)
+        std::cout << fmt::format("optimize {}: Ipopt {} after {} iterations, {} launches, {:.1f} s; {}/result.json\n", file,
+                                 r.nlp.status_name, r.nlp.iterations, r.nlp.evaluations, r.nlp.wall_time, o.out);
+    return ok ? 0 : 1;
+}
+
 int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet, bool pin_only) {
     ModelDocument doc = ModelDocument::load(model);
     const ModelSpec spec = readModel(doc);
@@ -274,11 +301,18 @@ int main(int argc, char** argv) {
     sweep->add_option("--fidelity", fidelity, "full or reduced (overrides the study's and the model's)")
         ->check(CLI::IsMember({"full", "reduced"}));
     sweep->add_flag("--quiet", quiet, "no progress on the terminal");
-    auto* optimize = app.add_subcommand("optimize", "optimise orifices and launch bar angle (not available yet)");
-    optimize->add_option("STUDY", study)->required();
-    optimize->add_option("--out", out);
-    optimize->add_option("--jobs", jobs);
-    optimize->add_option("--fidelity", fidelity);
+    std::string verify;
+    auto* optimize = app.add_subcommand("optimize", "choose model values (orifices, launch bar angle) with Ipopt to meet "
+                                                    "an optimisation study's objective and constraints");
+    optimize->add_option("STUDY", study, "optimisation study file (.xml)")->required();
+    optimize->add_option("--out", out, "optimisation folder (default results/STUDY_NAME)");
+    optimize->add_option("--jobs", jobs, "launches at once for the finite differences (default: the cores)")
+        ->check(CLI::Range(1, 1024));
+    optimize->add_option("--fidelity", fidelity, "full or reduced (overrides the study's and the model's)")
+        ->check(CLI::IsMember({"full", "reduced"}));
+    optimize->add_option("--verify", verify, "fidelity of the optimum's run in verify/: full, reduced or none (overrides the study's)")
+        ->check(CLI::IsMember({"full", "reduced", "none"}));
+    optimize->add_flag("--quiet", quiet, "no progress on the terminal");
 
     try {
         app.parse(argc, argv);
@@ -291,6 +325,18 @@ int main(int argc, char** argv) {
         if (run->parsed()) return runCommand(model, out, sets, fidelity, quiet, vtk);
         if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet, pin_only);
         if (check->parsed()) {
+            if (isOptimizationFile(model)) {
+                const OptimizationStudy st = readOptimization(model);
+                std::cout << fmt::format("optimisation {}: {} variables, {} objective terms, {} constraints on {}{}\n", model,
+                                         st.variables.size(), st.objective.size(), st.constraints.size(), st.model,
+                                         st.fidelity.empty() ? "" : " (" + st.fidelity + " fidelity)");
+                for (const DesignVariable& v : st.variables)
+                    std::cout << fmt::format("  {}: {} in [{}, {}]\n", v.path, units::format(v.start, v.unit),
+                                             units::format(v.lower, v.unit), units::format(v.upper, v.unit));
+                for (const OptimizationConstraint& c : st.constraints)
+                    std::cout << fmt::format("  constraint {} in [{}, {}] {}\n", c.metric.describe(), c.lower, c.upper, c.metric.unit);
+                return 0;
+            }
             if (isStudyFile(model)) {
                 const Study st = readStudy(model);
                 std::cout << fmt::format("study {}: {} cases on {}{}\n", model, st.cases.size(), st.model,
@@ -319,10 +365,7 @@ int main(int argc, char** argv) {
             doc.save(outfile.empty() ? model : outfile);
             return 0;
         }
-        if (optimize->parsed()) {
-            std::cerr << "catapult: error: 'optimize' is not available in this build yet\n";
-            return 2;
-        }
+        if (optimize->parsed()) return optimizeCommand(study, out, jobs, fidelity, verify, quiet);
     } catch (const InputError& e) {
         std::cerr << e.what() << "\n";
         return 2;

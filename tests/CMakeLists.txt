@@ -21,6 +21,7 @@ catapult_test_suite(unit_tests unit
   test_aerodynamics.cpp
   test_analytic_tyre.cpp
   test_editor.cpp
+  test_fd_nlp.cpp
   test_linear_motor.cpp
   test_oleo_strut.cpp
   test_reader.cpp
@@ -55,6 +56,10 @@ catapult_test_suite(integration_tests integration
   test_launch.cpp
   test_sweep.cpp
 )
+# The optimiser on short reduced launches.
+catapult_test_suite(optimize_tests integration
+  test_optimize.cpp
+)
 catapult_test_suite(fe_integration_tests integration
   test_fe_launch.cpp
 )
@@ -73,5 +78,5 @@ endif()
 # GCC bug 105593 (see the top-level CMakeLists.txt): Eigen's AVX-512 dense
 # solvers inlined into these files draw a false "'__Y' is used uninitialized".
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
-  set_source_files_properties(test_convergence.cpp fe/test_membrane.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
+  set_source_files_properties(test_convergence.cpp fe/test_membrane.cpp test_optimize.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
 endif()

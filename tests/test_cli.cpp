@@ -154,6 +154,40 @@ TEST(Cli, SweepExitStatus) {
 // The same sweep on two MPI ranks and on two threads: the same summary.csv
 // but for the wall times (as root mpirun needs --allow-run-as-root; two
 // ranks on a machine with fewer slots, --oversubscribe).
+TEST(Cli, OptimizeExitStatus) {
+    // Malformed: a start outside its bounds, named by file, line and variable; nothing written.
+    const std::string bad = scratch("bad_optimization.xml").string();
+    std::ofstream(bad) << "<optimization model=\"" << kModel << "\" fidelity=\"reduced\">\n"
+                       << "  <variable path=\"launch_bar@angle\" lower=\"30 deg\" upper=\"40 deg\" start=\"45 deg\"/>\n"
+                       << "  <objective><minimize metric=\"max_nlg_force_N\" scale=\"100 kN\"/></objective>\n</optimization>\n";
+    const fs::path none = scratch("bad_optimization_out");
+    Result r = run("optimize " + bad + " --quiet --out " + none.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(bad + ":2:"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("variable 'launch_bar@angle'"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(none));
+    r = run("check " + bad);
+    EXPECT_EQ(r.status, 2) << r.output;
+
+    // Infeasible: no angle keeps the nose gear under 50 kN; Ipopt's status on
+    // stderr, exit 1, result.json written.
+    const std::string infeasible = scratch("infeasible_optimization.xml").string();
+    std::ofstream(infeasible) << "<optimization model=\"" << kModel << "\" fidelity=\"reduced\" verify=\"none\">\n"
+                              << "  <set path=\"simulation@t_end\" value=\"0.6 s\"/>\n"
+                              << "  <variable path=\"launch_bar@angle\" lower=\"30 deg\" upper=\"40 deg\" start=\"35 deg\" scale=\"2 deg\"/>\n"
+                              << "  <objective><minimize metric=\"max_nlg_stroke_m\" scale=\"0.1 m\"/></objective>\n"
+                              << "  <constraint metric=\"max_nlg_force_N\" upper=\"50 kN\"/>\n</optimization>\n";
+    r = run("check " + infeasible);
+    EXPECT_EQ(r.status, 0) << r.output;
+    const fs::path out = scratch("infeasible_optimization_out");
+    r = run("optimize " + infeasible + " --quiet --jobs 2 --out " + out.string());
+    EXPECT_EQ(r.status, 1) << r.output;
+    EXPECT_NE(r.output.find("Infeasible_Problem_Detected"), std::string::npos) << r.output;
+    EXPECT_TRUE(fs::exists(out / "result.json"));
+    EXPECT_TRUE(fs::exists(out / "history.csv"));
+    EXPECT_TRUE(fs::exists(out / "optimum.xml"));
+}
+
 TEST(Cli, MpiSweepWritesWhatTheThreadedOneDoes) {
     const std::string study = scratch("mpi_study.xml").string();
     std::ofstream(study) << "<study model=\"" << kModel << "\" fidelity=\"reduced\">\n"

@@ -1,0 +1,351 @@
+#include "study/optimize.h"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <mutex>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "model/errors.h"
+#include "model/reader.h"
+#include "model/units.h"
+#include "study/launch.h"
+#include "study/outputs.h"
+#include "study/run_metrics.h"
+
+namespace catapult {
+namespace fs = std::filesystem;
+namespace {
+
+// One launch at x and what the optimiser reads from it.
+struct Evaluation {
+    bool ok = false;
+    bool ran = false;                // the launch itself succeeded
+    std::string message;             // why it failed
+    int line = 0;                    // the study line of a metric the run could not give
+    double objective = 0;
+    std::vector<double> terms;       // each objective metric's value, in its unit, in study order
+    std::vector<double> weights;     // ∂f/∂term at this point (the chain rule's factors)
+    std::vector<double> constraints; // each constraint's metric value, in its unit
+    LaunchResult run;
+};
+
+class LaunchEvaluator {
+public:
+    static constexpr double kAccuracy = 1e-7;
+
+    LaunchEvaluator(const OptimizationStudy& study, const std::string& fidelity)
+        : study_(study), base_(ModelDocument::load(study.model)) {
+        applyOverrides(base_, study.overrides);
+        // Finite differences of metrics need the integrator's error well
+        // below the step's effect: at the model's 1e-5 the central slopes of
+        // the pitch rate moved by 3-6 % between steps of 1e-3 and 2.5e-4 of
+        // the variables' scales, at 1e-7 by 0.1 % (tests/test_optimize).
+        bool accuracy_set = false;
+        for (const std::string& o : study.overrides) accuracy_set = accuracy_set || o.rfind("simulation@accuracy=", 0) == 0;
+        if (!accuracy_set && readModel(base_).simulation.accuracy > kAccuracy) base_.set("simulation@accuracy", units::format(kAccuracy, ""));
+        const std::string f = fidelity.empty() ? study.fidelity : fidelity;
+        if (!f.empty()) base_.set("simulation@fidelity", f);
+    }
+
+    // The model with x written in, 17 significant digits: a finite-difference
+    // step must not be rounded away.
+    ModelDocument documentAt(const std::vector<double>& x) const {
+        ModelDocument doc = base_;
+        for (std::size_t i = 0; i < x.size(); ++i)
+            doc.set(study_.variables[i].path, units::format(x[i], study_.variables[i].unit, 17));
+        return doc;
+    }
+
+    Evaluation evaluate(const std::vector<double>& x) const {
+        Evaluation e;
+        try {
+            e.run = runLaunch(readModel(documentAt(x)));
+        } catch (const std::exception& err) {
+            e.message = err.what();
+            return e;
+        }
+        e.ran = true;
+        std::string why;
+        for (const ObjectiveTerm& t : study_.objective) {
+            double sum = 0;
+            for (std::size_t k = 0; k < t.metrics.size(); ++k) {
+                const std::optional<double> v = metricValue(e.run, t.metrics[k], why);
+                if (!v) {
+                    e.message = why;
+                    e.line = t.metrics[k].line;
+                    return e;
+                }
+                e.terms.push_back(*v);
+                const double per = 1.0 / static_cast<double>(t.metrics.size());
+                switch (t.kind) {
+                case ObjectiveTerm::Kind::Target:
+                case ObjectiveTerm::Kind::Profile: {
+                    const double r = (*v - t.values[k]) / t.scale;
+                    sum += r * r;
+                    e.weights.push_back(per * 2 * r / t.scale);
+                    break;
+                }
+                case ObjectiveTerm::Kind::Minimize:
+                    sum += *v / t.scale;
+                    e.weights.push_back(per / t.scale);
+                    break;
+                case ObjectiveTerm::Kind::Maximize:
+                    sum -= *v / t.scale;
+                    e.weights.push_back(-per / t.scale);
+                    break;
+                }
+            }
+            e.objective += sum / static_cast<double>(t.metrics.size());
+        }
+        for (const OptimizationConstraint& c : study_.constraints) {
+            const std::optional<double> v = metricValue(e.run, c.metric, why);
+            if (!v) {
+                e.message = why;
+                e.line = c.line;
+                return e;
+            }
+            e.constraints.push_back(*v);
+        }
+        e.ok = true;
+        return e;
+    }
+
+private:
+    const OptimizationStudy& study_;
+    ModelDocument base_;
+};
+
+std::string csvField(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
+    return q + "\"";
+}
+
+std::string number(double v) { return fmt::format("{:.10g}", v); }
+
+// history.csv, rewritten whole (atomically) as each evaluation ends.
+class History {
+public:
+    History(const OptimizationStudy& study, std::string path) : path_(std::move(path)) {
+        header_ = "evaluation,purpose,ok";
+        for (const DesignVariable& v : study.variables)
+            header_ += "," + csvField(v.path + (v.unit.empty() ? "" : " [" + v.unit + "]"));
+        header_ += ",objective";
+        for (const ObjectiveTerm& t : study.objective)
+            for (const Metric& m : t.metrics) header_ += "," + csvField(m.describe() + (m.unit.empty() ? "" : " [" + m.unit + "]"));
+        for (const OptimizationConstraint& c : study.constraints)
+            header_ += "," + csvField(c.metric.describe() + (c.metric.unit.empty() ? "" : " [" + c.metric.unit + "]"));
+        header_ += ",message\n";
+        for (const ObjectiveTerm& t : study.objective) metrics_ += t.metrics.size();
+        metrics_ += study.constraints.size();
+        units_.reserve(study.variables.size());
+        for (const DesignVariable& v : study.variables) units_.push_back(units::parseUnit(v.unit).scale);
+    }
+
+    void add(int evaluation, const std::string& purpose, const std::vector<double>& x, const Evaluation& e) {
+        std::string row = fmt::format("{},{},{}", evaluation, purpose, e.ok ? 1 : 0);
+        for (std::size_t i = 0; i < x.size(); ++i) row += "," + number(x[i] / units_[i]);
+        row += "," + (e.ok ? number(e.objective) : std::string());
+        std::size_t written = 0;
+        for (double v : e.terms) row += "," + number(v), ++written;
+        for (double v : e.constraints) row += "," + number(v), ++written;
+        for (; written < metrics_; ++written) row += ",";
+        row += "," + csvField(e.message) + "\n";
+        rows_ += row;
+        writeFileAtomic(path_, header_ + rows_);
+    }
+
+private:
+    std::string path_, header_, rows_;
+    std::size_t metrics_ = 0;
+    std::vector<double> units_;
+};
+
+nlohmann::json summaryOf(const LaunchResult& r) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [k, v] : r.summary) j[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+    j["fidelity"] = r.fidelity;
+    return j;
+}
+
+}  // namespace
+
+OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOptions& options) {
+    const auto wall_start = std::chrono::steady_clock::now();
+    const LaunchEvaluator evaluator(study, options.fidelity);
+    const std::size_t n = study.variables.size();
+
+    std::vector<double> start(n);
+    for (std::size_t i = 0; i < n; ++i) start[i] = study.variables[i].start;
+    const Evaluation first = evaluator.evaluate(start);
+    if (!first.ran) throw RunError("the launch at the study's start does not run: " + first.message);
+    if (!first.ok)
+        throw InputError(study.file, first.line, "the run at the start never reaches it: " + first.message);
+
+    fs::create_directories(options.out);
+    History history(study, (fs::path(options.out) / "history.csv").string());
+    history.add(1, "start", start, first);
+
+    // Evaluations by x, for the history (the solver's record has only f and g).
+    std::mutex mutex;
+    std::map<std::vector<double>, Evaluation> seen;
+    seen.emplace(start, first);
+    // The solver's first call is at the start, already run: served from
+    // `seen`, not a launch, and not a row of the history.
+    std::map<std::vector<double>, int> served;
+    int recorded = 1;
+    const bool show = options.progress && isatty(fileno(stderr));
+
+    std::vector<NlpVariable> variables;
+    for (const DesignVariable& v : study.variables) variables.push_back({v.path, v.lower, v.upper, v.start, v.scale});
+    std::vector<NlpConstraint> constraints;
+    for (const OptimizationConstraint& c : study.constraints)
+        constraints.push_back({c.metric.describe(), c.lower / c.scale, c.upper / c.scale});
+
+    const NlpEvaluator evaluate = [&](const std::vector<double>& x, NlpValues& out) {
+        Evaluation e;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            const auto it = seen.find(x);
+            if (it != seen.end()) {
+                e = it->second;
+                ++served[x];
+            }
+        }
+        if (!e.ran && e.message.empty()) {
+            e = evaluator.evaluate(x);
+            e.run = {};
+            std::lock_guard<std::mutex> lock(mutex);
+            seen.emplace(x, e);
+        }
+        if (!e.ok) return false;
+        out.objective = e.objective;
+        out.terms = e.terms;
+        out.term_weights = e.weights;
+        out.constraints.resize(study.constraints.size());
+        for (std::size_t j = 0; j < study.constraints.size(); ++j) out.constraints[j] = e.constraints[j] / study.constraints[j].scale;
+        return true;
+    };
+    const auto on_evaluation = [&](const NlpRecord& r) {
+        Evaluation e;
+        {
+            std::lock_guard<std::mutex> lock(mutex);
+            const auto hit = served.find(r.x);
+            if (hit != served.end() && hit->second > 0) {
+                --hit->second;
+                return;
+            }
+            e = seen.at(r.x);
+            ++recorded;
+        }
+        history.add(recorded, r.purpose, r.x, e);
+        if (show)
+            std::fprintf(stderr, "\revaluation %d (%s): %s   ", recorded, r.purpose.c_str(),
+                         e.ok ? fmt::format("f = {:.6g}", e.objective).c_str() : "failed");
+    };
+
+    NlpSettings settings = study.settings;
+    settings.jobs = std::max(1, options.jobs);
+    OptimizeResult out;
+    out.nlp = solveNlp(variables, constraints, evaluate, settings, on_evaluation);
+    if (show) std::fprintf(stderr, "\n");
+    out.nlp.evaluations = recorded;  // launches: the start and every distinct point the solver asked for
+
+    // The optimum: its model, its run at the study's fidelity (the prediction)
+    // and at the verify fidelity.
+    const std::vector<double>& x = out.nlp.x.empty() ? start : out.nlp.x;
+    ModelDocument optimum = evaluator.documentAt(x);
+    const Evaluation predicted = evaluator.evaluate(x);
+
+    nlohmann::json verify = nullptr;
+    const std::string verify_fidelity = options.verify.empty() ? study.verify : options.verify;
+    if (verify_fidelity != "none") {
+        ModelDocument doc = optimum;
+        doc.set("simulation@fidelity", verify_fidelity);
+        const fs::path dir = fs::path(options.out) / "verify", partial = fs::path(options.out) / "verify.partial";
+        fs::remove_all(partial);
+        try {
+            const LaunchResult r = runLaunch(readModel(doc));
+            writeRunFolder(partial.string(), r, doc.text());
+            fs::remove_all(dir);
+            fs::rename(partial, dir);
+            out.verified = true;
+            verify = {{"fidelity", verify_fidelity}, {"summary", summaryOf(r)}};
+            nlohmann::json compare = nlohmann::json::array();
+            std::string why;
+            std::size_t k = 0;
+            const auto add = [&](const Metric& m, std::optional<double> reduced) {
+                const std::optional<double> full = metricValue(r, m, why);
+                compare.push_back({{"metric", m.describe()}, {"unit", m.unit},
+                                   {"predicted", reduced ? nlohmann::json(*reduced) : nlohmann::json(nullptr)},
+                                   {"verified", full ? nlohmann::json(*full) : nlohmann::json(nullptr)}});
+            };
+            for (const ObjectiveTerm& t : study.objective)
+                for (const Metric& m : t.metrics) {
+                    add(m, predicted.ok ? std::optional<double>(predicted.terms[k]) : std::nullopt);
+                    ++k;
+                }
+            for (std::size_t j = 0; j < study.constraints.size(); ++j)
+                add(study.constraints[j].metric, predicted.ok ? std::optional<double>(predicted.constraints[j]) : std::nullopt);
+            verify["metrics"] = compare;
+        } catch (const std::exception& err) {
+            fs::remove_all(partial);
+            out.verify_error = err.what();
+            verify = {{"fidelity", verify_fidelity}, {"error", out.verify_error}};
+        }
+    }
+
+    nlohmann::json j;
+    j["study"] = study.file;
+    j["status"] = out.nlp.status_name;
+    j["status_code"] = out.nlp.status;
+    j["status_message"] = out.nlp.status_message;
+    j["success"] = out.nlp.success;
+    nlohmann::json vars = nlohmann::json::array();
+    for (std::size_t i = 0; i < n; ++i) {
+        const DesignVariable& v = study.variables[i];
+        const double u = units::parseUnit(v.unit).scale;
+        const double tol = 1e-6 * (v.upper - v.lower);
+        vars.push_back({{"path", v.path}, {"unit", v.unit}, {"lower", v.lower / u}, {"upper", v.upper / u},
+                        {"start", v.start / u}, {"optimum", x[i] / u},
+                        {"at_bound", x[i] <= v.lower + tol ? "lower" : x[i] >= v.upper - tol ? "upper" : ""}});
+    }
+    j["variables"] = vars;
+    j["objective"] = predicted.ok ? nlohmann::json(predicted.objective) : nlohmann::json(nullptr);
+    nlohmann::json cons = nlohmann::json::array();
+    for (std::size_t c = 0; c < study.constraints.size(); ++c) {
+        const OptimizationConstraint& k = study.constraints[c];
+        nlohmann::json row = {{"metric", k.metric.describe()}, {"unit", k.metric.unit},
+                              {"lower", std::isfinite(k.lower) ? nlohmann::json(k.lower) : nlohmann::json(nullptr)},
+                              {"upper", std::isfinite(k.upper) ? nlohmann::json(k.upper) : nlohmann::json(nullptr)}};
+        if (predicted.ok) {
+            const double v = predicted.constraints[c];
+            const double tol = 1e-3 * k.scale;
+            row["value"] = v;
+            row["active"] = (std::isfinite(k.lower) && v <= k.lower + tol) || (std::isfinite(k.upper) && v >= k.upper - tol);
+        }
+        cons.push_back(row);
+    }
+    j["constraints"] = cons;
+    j["evaluations"] = out.nlp.evaluations;
+    j["iterations"] = out.nlp.iterations;
+    j["jobs"] = settings.jobs;
+    j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    j["prediction"] = predicted.ok ? nlohmann::json{{"fidelity", predicted.run.fidelity}, {"summary", summaryOf(predicted.run)}}
+                                   : nlohmann::json{{"error", predicted.message}};
+    j["verify"] = verify;
+
+    optimum.save((fs::path(options.out) / "optimum.xml").string());
+    writeFileAtomic((fs::path(options.out) / "result.json").string(), j.dump(2) + "\n");
+    return out;
+}
+
+}  // namespace catapult
