@@ -396,6 +396,38 @@ bool FdNlp::derivatives(const Number* y, Number* grad_f, Number* jac_g) {
     // An objective of terms takes Φ's sensitivities at x itself.
     if (grad_f) requests.push_back({x, "point"});
     evaluateAll(requests);
+    // A stencil point whose evaluation failed (a simulation that would not
+    // run there) is replaced by the one-sided formula of the same order on
+    // the other side of x_i, when the bounds leave room for it.
+    std::vector<Request> retry;
+    for (std::size_t i = 0; i < n; ++i) {
+        int failed_side = 0;
+        std::vector<double> xp = x;
+        for (double p : diffs[i].points) {
+            xp[i] = p;
+            if (!cache_.at(xp).ok) failed_side = p > x[i] ? 1 : p < x[i] ? -1 : 0;
+        }
+        if (failed_side == 0) continue;
+        const NlpVariable& v = variables_[i];
+        const double h = -failed_side * settings_.relative_step * v.scale;
+        const int order = settings_.scheme == DifferenceScheme::Forward ? 1 : 2;
+        const double far = x[i] + order * h;
+        if (far < v.lower || far > v.upper) continue;
+        Difference d;
+        if (order == 1) {
+            const double a = (x[i] + h) - x[i];
+            d = {{x[i], x[i] + h}, {-1 / a, 1 / a}};
+        } else {
+            const double a = (x[i] + h) - x[i], b = far - x[i];
+            d = {{x[i], x[i] + h, far}, {-(a + b) / (a * b), b / (a * (b - a)), -a / (b * (b - a))}};
+        }
+        for (double p : d.points) {
+            xp[i] = p;
+            retry.push_back({xp, p == x[i] ? "point" : "gradient"});
+        }
+        diffs[i] = d;
+    }
+    if (!retry.empty()) evaluateAll(retry);
     if (grad_f) std::fill(grad_f, grad_f + n, 0.0);
     if (jac_g) std::fill(jac_g, jac_g + n * m, 0.0);
     const Evaluation* at_x = nullptr;

@@ -29,9 +29,12 @@
 /// the same point in separate callbacks): each distinct point is evaluated
 /// once. A failed evaluation (the evaluator returns false or throws: a
 /// simulation that went wrong) returns false to Ipopt; nothing is thrown
-/// through Ipopt. At a trial point Ipopt then shortens its step; a failure at
-/// the start or at a stencil point (the derivatives cannot be formed) stops
-/// the solve with Invalid_Number_Detected.
+/// through Ipopt. At a trial point Ipopt then shortens its step. A failed
+/// stencil point is replaced by the one-sided formula of the same order on
+/// the other side of x_i (x_i, x_i ∓ h, x_i ∓ 2h for central differences);
+/// only when that fails too, or the bounds leave no room for it, can the
+/// derivatives not be formed, and Ipopt stops with Invalid_Number_Detected,
+/// as it does for a failure at the start.
 ///
 /// Test problem (Hock & Schittkowski no. 71, Ipopt's hs071 example):
 ///   min x₁x₄(x₁ + x₂ + x₃) + x₃

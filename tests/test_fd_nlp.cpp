@@ -407,11 +407,22 @@ TEST(FdNlp, AnEvaluatorThatAlwaysThrowsFailsTheSolveWithoutACrash) {
     for (const NlpRecord& rec : records) EXPECT_FALSE(rec.ok);
 }
 
-TEST(FdNlp, Hs071FailingAtAStencilPointStops) {
-    // x1 > 1.05 is within a step of an accepted iterate: its derivatives
-    // cannot be formed, and Ipopt gives up (fd_nlp.h).
+TEST(FdNlp, Hs071FailingAtAStencilPointTakesTheOtherSide) {
+    // x1 > 1.05 is within a step of accepted iterates: the stencil points
+    // there fail, and the derivative is taken on the other side of x1.
     int failures = 0;
     const NlpResult r = hs071FailingBeyond(1.05, [] { return false; }, failures);
+    EXPECT_GT(failures, 0);
+    EXPECT_TRUE(r.success) << r.status_name << ": " << r.status_message;
+    expectHs071Optimum(r, 1e-4, 1e-6);
+}
+
+TEST(FdNlp, Hs071FailingOnTheOnlySideOfABoundStops) {
+    // At the optimum's x1 = 1, its lower bound, the stencil can only go up,
+    // to 1 + h and 1 + 2h; failing beyond 1 + 1.5h, no derivative can be
+    // formed and Ipopt gives up on the invalid number (fd_nlp.h).
+    int failures = 0;
+    const NlpResult r = hs071FailingBeyond(1.0015, [] { return false; }, failures);
     EXPECT_GT(failures, 0);
     EXPECT_FALSE(r.success);
     EXPECT_EQ(r.status_name, "Invalid_Number_Detected") << r.status_message;
