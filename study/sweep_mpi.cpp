@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -49,6 +50,17 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
     int rank = 0, size = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);
+    // The launcher's own word for this process's rank: a rank that differs
+    // from it means the MPI calls reach some other library's stubs (as the
+    // sequential MUMPS's did when linked ahead of OpenMPI), and every
+    // process would take itself for rank 0.
+    const int launcher_rank = std::max({envInt("OMPI_COMM_WORLD_RANK"), envInt("PMI_RANK"), envInt("PMIX_RANK")});
+    if (launcher_rank != rank) {
+        std::cerr << fmt::format("catapult: MPI reports rank {} of {} where the launcher started rank {}: the MPI "
+                                 "functions are not OpenMPI's (a library linked ahead of it defines them)\n",
+                                 rank, size, launcher_rank);
+        MPI_Abort(MPI_COMM_WORLD, 1);
+    }
     int status = 0;
     std::optional<Study> study;
     try {

@@ -199,7 +199,9 @@ TEST(Cli, MpiSweepWritesWhatTheThreadedOneDoes) {
     const fs::path mpi = scratch("mpi_sweep"), threads = scratch("threaded_sweep");
     const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
     // popen's shell runs the launcher; its output comes back as run()'s does.
-    const std::string cmd = std::string(CATAPULT_TEST_MPIEXEC) + " -np 2 --oversubscribe" + root + " " +
+    // Three 0.4 s cases take a second or two: 120 s means the ranks are stuck
+    // (as when every rank took itself for rank 0 and waited for the others).
+    const std::string cmd = "timeout 120 " + std::string(CATAPULT_TEST_MPIEXEC) + " -np 2 --oversubscribe" + root + " " +
                             CATAPULT_BINARY + " sweep " + study + " --quiet --out " + mpi.string() + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     Result m{-1, ""};

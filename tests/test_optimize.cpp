@@ -151,7 +151,9 @@ TEST(RunMetrics, TheSeriesInterpolantIsExactForAQuadraticOnUnevenRows) {
     for (double t : {0.0, 0.03, 0.17, 0.26, 0.44, 0.61, 0.8}) {
         const std::optional<double> v = seriesAt(ts, "q_m", t);
         ASSERT_TRUE(v);
-        if (t > 0.1 && t < 0.5) EXPECT_NEAR(*v, q(t), 1e-12) << "t = " << t;  // end intervals use one-sided slopes
+        if (t > 0.1 && t < 0.5) {  // the end intervals use one-sided slopes
+            EXPECT_NEAR(*v, q(t), 1e-12) << "t = " << t;
+        }
     }
     EXPECT_FALSE(seriesAt(ts, "q_m", 0.81));
 }
