@@ -8,6 +8,7 @@ add_library(study STATIC
   stepper.cpp
   study_file.cpp
   sweep.cpp
+  xml_input.cpp
 )
 target_link_libraries(study PUBLIC model nlohmann_json::nlohmann_json fmt::fmt Threads::Threads tinyxml2::tinyxml2 PkgConfig::IPOPT)
 

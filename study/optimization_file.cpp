@@ -13,6 +13,7 @@
 #include "model/reader.h"
 #include "model/schema.h"
 #include "model/units.h"
+#include "study/xml_input.h"
 
 namespace catapult {
 
@@ -48,44 +49,15 @@ const std::vector<std::string>& events() {
     return names;
 }
 
-std::string trim(const std::string& s) {
-    std::size_t a = 0, b = s.size();
-    while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-    return s.substr(a, b - a);
-}
-
 std::string join(const std::vector<std::string>& names) {
     std::string out;
     for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
     return out;
 }
 
-class OptimizationReader {
+class OptimizationReader : XmlInput {
 public:
-    explicit OptimizationReader(std::string file) : file_(std::move(file)) {}
-
-    [[noreturn]] void fail(const XMLElement* e, const std::string& detail) const {
-        throw InputError(file_, e ? e->GetLineNum() : 0, detail);
-    }
-
-    void allow(const XMLElement* e, const std::set<std::string>& attributes, const std::set<std::string>& children) const {
-        for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
-            if (!attributes.count(a->Name()))
-                fail(e, fmt::format("<{}> has no attribute '{}'{}", e->Name(), a->Name(),
-                                    schema::suggest(a->Name(), {attributes.begin(), attributes.end()})));
-        for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
-            if (!children.count(c->Name()))
-                fail(c, fmt::format("<{}> is not allowed in <{}>{}", c->Name(), e->Name(),
-                                    children.empty() ? std::string(" (it has no children)")
-                                                     : schema::suggest(c->Name(), {children.begin(), children.end()}, true)));
-    }
-
-    std::string required(const XMLElement* e, const char* attribute, const std::string& meaning) const {
-        const char* v = e->Attribute(attribute);
-        if (!v || trim(v).empty()) fail(e, fmt::format("<{}> attribute '{}' is required ({})", e->Name(), attribute, meaning));
-        return trim(v);
-    }
+    explicit OptimizationReader(std::string file) : XmlInput(std::move(file)) {}
 
     // A value of dimension `unit`'s, returned in `unit` (a bare number is in `unit`).
     double quantity(const XMLElement* e, const char* attribute, const std::string& unit, const std::string& meaning) const {
@@ -117,7 +89,7 @@ public:
             if (std::find(seriesColumns().begin(), seriesColumns().end(), m.key) == seriesColumns().end())
                 fail(e, fmt::format("<{}> series '{}' is not a column of the run{}", e->Name(), m.key,
                                     schema::suggest(m.key, seriesColumns())));
-            m.event = e->Attribute("event") ? trim(e->Attribute("event")) : std::string("start");
+            m.event = e->Attribute("event") ? trimmed(e->Attribute("event")) : std::string("start");
             if (std::find(events().begin(), events().end(), m.event) == events().end())
                 fail(e, fmt::format("<{}> event '{}' is not one of: {}", e->Name(), m.event, join(events())));
             m.at = quantity(e, "at", "s", "the time after the event, e.g. 0.3 s");
@@ -162,7 +134,7 @@ public:
             fail(e, fmt::format("variable '{}': lower {} is not below upper {}", v.path, units::format(v.lower, v.unit),
                                 units::format(v.upper, v.unit)));
         if (const char* s = e->Attribute("start")) {
-            v.start = read("start", trim(s));
+            v.start = read("start", trimmed(s));
         } else {
             try {
                 v.start = schema::readReal(*a, doc.get(v.path));
@@ -176,12 +148,12 @@ public:
         v.scale = (v.upper - v.lower) / 10;
         if (const char* s = e->Attribute("scale")) {
             try {
-                v.scale = units::toSI(trim(s), a->dimension, a->bareUnit());
+                v.scale = units::toSI(trimmed(s), a->dimension, a->bareUnit());
             } catch (const units::ValueError& err) {
                 fail(e, fmt::format("variable '{}' attribute 'scale': {}", v.path, err.what()));
             }
             if (!(v.scale > 0) || !std::isfinite(v.scale))
-                fail(e, fmt::format("variable '{}' attribute 'scale': {} is not > 0", v.path, trim(s)));
+                fail(e, fmt::format("variable '{}' attribute 'scale': {} is not > 0", v.path, trimmed(s)));
         }
         return v;
     }
@@ -275,16 +247,14 @@ public:
         // a metric divided by 2h is ten times less than at 1e-3 (an active
         // peak-force constraint converged in 4 iterations, against none in 15).
         s.settings.relative_step = 1e-2;
-        const std::string model = required(root, "model", "the base model file, relative to the study file");
-        const std::filesystem::path base = std::filesystem::path(file_).parent_path();
-        s.model = (std::filesystem::path(model).is_absolute() ? std::filesystem::path(model) : base / model).lexically_normal().string();
+        s.model = besideFile(required(root, "model", "the base model file, relative to the study file"));
         if (const char* f = root->Attribute("fidelity")) {
-            s.fidelity = trim(f);
+            s.fidelity = trimmed(f);
             if (s.fidelity != "full" && s.fidelity != "reduced")
                 fail(root, fmt::format("<optimization> attribute 'fidelity': '{}' is not full or reduced", s.fidelity));
         }
         if (const char* v = root->Attribute("verify")) {
-            s.verify = trim(v);
+            s.verify = trimmed(v);
             if (s.verify != "full" && s.verify != "reduced" && s.verify != "none")
                 fail(root, fmt::format("<optimization> attribute 'verify': '{}' is not full, reduced or none", s.verify));
         }
@@ -345,7 +315,7 @@ public:
         if (const XMLElement* e = root->FirstChildElement("finite_differences")) {
             allow(e, {"scheme", "relative_step"}, {});
             if (const char* scheme = e->Attribute("scheme")) {
-                const std::string sch = trim(scheme);
+                const std::string sch = trimmed(scheme);
                 if (sch == "central") s.settings.scheme = DifferenceScheme::Central;
                 else if (sch == "forward") s.settings.scheme = DifferenceScheme::Forward;
                 else fail(e, fmt::format("<finite_differences> scheme '{}' is not central or forward", sch));
@@ -383,8 +353,6 @@ public:
         return s;
     }
 
-private:
-    std::string file_;
 };
 
 }  // namespace
@@ -405,11 +373,6 @@ std::string metricUnit(const std::string& key) {
 
 OptimizationStudy readOptimization(const std::string& path) { return OptimizationReader(path).read(); }
 
-bool isOptimizationFile(const std::string& path) {
-    tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return false;
-    const tinyxml2::XMLElement* root = doc.RootElement();
-    return root && std::string(root->Name()) == "optimization";
-}
+bool isOptimizationFile(const std::string& path) { return xmlRootName(path) == "optimization"; }
 
 }  // namespace catapult

@@ -14,6 +14,7 @@
 
 #include "model/errors.h"
 #include "model/reader.h"
+#include "study/xml_input.h"
 
 namespace catapult {
 namespace {
@@ -33,38 +34,9 @@ struct Axis {
     int line = 0;
 };
 
-std::string trim(const std::string& s) {
-    std::size_t a = 0, b = s.size();
-    while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
-    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
-    return s.substr(a, b - a);
-}
-
-class StudyReader {
+class StudyReader : XmlInput {
 public:
-    explicit StudyReader(std::string file) : file_(std::move(file)) {}
-
-    [[noreturn]] void fail(const XMLElement* e, const std::string& detail) const {
-        throw InputError(file_, e ? e->GetLineNum() : 0, detail);
-    }
-
-    // Only the attributes and children named are allowed.
-    void allow(const XMLElement* e, std::set<std::string> attributes, std::set<std::string> children) const {
-        for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
-            if (!attributes.count(a->Name()))
-                fail(e, fmt::format("<{}> has no attribute '{}' (allowed: {})", e->Name(), a->Name(),
-                                    attributes.empty() ? "none" : join(attributes)));
-        for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
-            if (!children.count(c->Name()))
-                fail(c, fmt::format("<{}> is not allowed in <{}> (allowed: {})", c->Name(), e->Name(),
-                                    children.empty() ? "none" : join(children)));
-    }
-
-    std::string required(const XMLElement* e, const char* attribute, const std::string& meaning) const {
-        const char* v = e->Attribute(attribute);
-        if (!v || trim(v).empty()) fail(e, fmt::format("<{}> attribute '{}' is required ({})", e->Name(), attribute, meaning));
-        return trim(v);
-    }
+    explicit StudyReader(std::string file) : XmlInput(std::move(file)) {}
 
     Override set(const XMLElement* e) const {
         allow(e, {"path", "value"}, {});
@@ -85,7 +57,7 @@ public:
         if (used == 0 || !std::isfinite(v))
             fail(e, fmt::format("<{}> attribute '{}': '{}' is not a number (with a unit, e.g. 35 deg)", e->Name(),
                                 attribute, text));
-        return {v, trim(text.substr(used))};
+        return {v, trimmed(text.substr(used))};
     }
 
     static std::string valueText(double v, const std::string& unit) {
@@ -105,7 +77,7 @@ public:
             const std::string text = list;
             for (std::size_t i = 0; i <= text.size(); ++i) {
                 if (i == text.size() || text[i] == ';') {
-                    if (!trim(item).empty()) a.values.push_back(trim(item));
+                    if (!trimmed(item).empty()) a.values.push_back(trimmed(item));
                     item.clear();
                 } else {
                     item += text[i];
@@ -144,11 +116,9 @@ public:
         allow(root, {"model", "fidelity", "name"}, {"set", "case", "grid", "latin_hypercube"});
         Study s;
         s.file = file_;
-        const std::string model = required(root, "model", "the base model file, relative to the study file");
-        const std::filesystem::path base = std::filesystem::path(file_).parent_path();
-        s.model = (std::filesystem::path(model).is_absolute() ? std::filesystem::path(model) : base / model).lexically_normal().string();
+        s.model = besideFile(required(root, "model", "the base model file, relative to the study file"));
         if (const char* f = root->Attribute("fidelity")) {
-            s.fidelity = trim(f);
+            s.fidelity = trimmed(f);
             if (s.fidelity != "full" && s.fidelity != "reduced")
                 fail(root, fmt::format("<study> attribute 'fidelity': '{}' is not full or reduced", s.fidelity));
         }
@@ -278,25 +248,12 @@ public:
         return s;
     }
 
-private:
-    static std::string join(const std::set<std::string>& names) {
-        std::string out;
-        for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-        return out;
-    }
-
-    std::string file_;
 };
 
 }  // namespace
 
 Study readStudy(const std::string& path) { return StudyReader(path).read(); }
 
-bool isStudyFile(const std::string& path) {
-    tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return false;
-    const tinyxml2::XMLElement* root = doc.RootElement();
-    return root && std::string(root->Name()) == "study";
-}
+bool isStudyFile(const std::string& path) { return xmlRootName(path) == "study"; }
 
 }  // namespace catapult

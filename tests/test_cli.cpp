@@ -13,11 +13,13 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/scratch_files.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
+const std::string& kModel = catapult::test_files::kDefaultModelPath;
 
 struct Result {
     int status;
@@ -34,18 +36,9 @@ Result run(const std::string& args) {
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("catapult_cli_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d / name;
-}
+fs::path scratch(const std::string& name) { return catapult::test_files::scratch("cli", name); }
+using catapult::test_files::readFile;
 
 // The default model with one line replaced; returns the file and the line number.
 std::pair<std::string, int> badModel(const std::string& name, const std::string& find, const std::string& replace) {

@@ -24,19 +24,17 @@
 #include "study/optimization_file.h"
 #include "study/optimize.h"
 #include "study/run_metrics.h"
+#include "tests/scratch_files.h"
 
 namespace catapult {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
+const std::string& kModel = test_files::kDefaultModelPath;
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("catapult_optimize_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d / name;
-}
+fs::path scratch(const std::string& name) { return test_files::scratch("optimize", name); }
+using test_files::readFile;
 
 // An optimisation file with `body` below <optimization model=... fidelity="reduced" verify=...>.
 std::string studyFile(const std::string& name, const std::string& body, const std::string& verify = "none") {
@@ -46,12 +44,6 @@ std::string studyFile(const std::string& name, const std::string& body, const st
     return path;
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
 
 // A short reduced launch with overrides.
 LaunchResult launch(const std::vector<std::string>& overrides) {

@@ -18,19 +18,17 @@
 #include "model/errors.h"
 #include "study/study_file.h"
 #include "study/sweep.h"
+#include "tests/scratch_files.h"
 
 namespace catapult {
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
+const std::string& kModel = test_files::kDefaultModelPath;
 
-fs::path scratch(const std::string& name) {
-    const fs::path d = fs::temp_directory_path() / ("catapult_sweep_" + std::to_string(::getpid()));
-    fs::create_directories(d);
-    return d / name;
-}
+fs::path scratch(const std::string& name) { return test_files::scratch("sweep", name); }
+using test_files::readFile;
 
 // A study file with the given body below <study model=... fidelity=...>.
 std::string studyFile(const std::string& name, const std::string& body, const std::string& fidelity = "reduced") {
@@ -40,12 +38,6 @@ std::string studyFile(const std::string& name, const std::string& body, const st
     return path;
 }
 
-std::string readFile(const std::string& path) {
-    std::ifstream f(path);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-}
 
 // summary.csv as rows of fields (no quoted commas in these tests' values
 // except the failure message, which is quoted).

@@ -18,8 +18,10 @@
   the release transient (a smaller bar angle or compression orifice) while keeping the rotation.
   One target and three variables: the launches that meet it form a surface, and the optimum is the
   point of it the solver reaches from the start (the limit is then not binding: 347 kN at 32.4 deg,
-  2.9e-4 and 1.24e-4 m^2). Add a term (e.g. <minimize metric="max_nlg_force_N" .../>) to choose
-  among them.
+  2.90e-4 and 1.23e-4 m^2, after 10 iterations and 81 launches). Add a term (e.g.
+  <minimize metric="max_nlg_force_N" .../>) to choose among them.
+  Verified at full fidelity the optimum rotates faster than the reduced model predicts: 16.1 deg/s
+  against 12.0 deg/s 0.3 s after the stroke (the nose gear's peak 318 kN against 347 kN).
   The run ends at 3.2 s: 0.44 s after the stroke end (2.76 s), past the target's time.
 -->
 <optimization model="../models/uav20t.xml" fidelity="reduced" verify="full">

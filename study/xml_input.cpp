@@ -1,0 +1,59 @@
+#include "study/xml_input.h"
+
+#include <cctype>
+#include <filesystem>
+#include <vector>
+
+#include <fmt/format.h>
+#include <tinyxml2.h>
+
+#include "model/errors.h"
+#include "model/schema.h"
+
+namespace catapult {
+
+void XmlInput::fail(const tinyxml2::XMLElement* e, const std::string& detail) const {
+    throw InputError(file_, e ? e->GetLineNum() : 0, detail);
+}
+
+void XmlInput::allow(const tinyxml2::XMLElement* e, const std::set<std::string>& attributes,
+                     const std::set<std::string>& children) const {
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
+        if (!attributes.count(a->Name()))
+            fail(e, fmt::format("<{}> has no attribute '{}'{}", e->Name(), a->Name(),
+                                attributes.empty() ? std::string(" (it takes none)")
+                                                   : schema::suggest(a->Name(), {attributes.begin(), attributes.end()})));
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+        if (!children.count(c->Name()))
+            fail(c, fmt::format("<{}> is not allowed in <{}>{}", c->Name(), e->Name(),
+                                children.empty() ? std::string(" (it has no children)")
+                                                 : schema::suggest(c->Name(), {children.begin(), children.end()}, true)));
+}
+
+std::string XmlInput::required(const tinyxml2::XMLElement* e, const char* attribute, const std::string& meaning) const {
+    const char* v = e->Attribute(attribute);
+    if (!v || trimmed(v).empty()) fail(e, fmt::format("<{}> attribute '{}' is required ({})", e->Name(), attribute, meaning));
+    return trimmed(v);
+}
+
+std::string XmlInput::besideFile(const std::string& path) const {
+    const std::filesystem::path p(path);
+    if (p.is_absolute()) return p.lexically_normal().string();
+    return (std::filesystem::path(file_).parent_path() / p).lexically_normal().string();
+}
+
+std::string trimmed(const std::string& s) {
+    std::size_t a = 0, b = s.size();
+    while (a < b && std::isspace(static_cast<unsigned char>(s[a]))) ++a;
+    while (b > a && std::isspace(static_cast<unsigned char>(s[b - 1]))) --b;
+    return s.substr(a, b - a);
+}
+
+std::string xmlRootName(const std::string& path) {
+    tinyxml2::XMLDocument doc;
+    if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS) return {};
+    const tinyxml2::XMLElement* root = doc.RootElement();
+    return root ? root->Name() : std::string();
+}
+
+}  // namespace catapult
