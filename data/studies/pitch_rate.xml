@@ -21,7 +21,12 @@
   2.90e-4 and 1.23e-4 m^2, after 10 iterations and 81 launches). Add a term (e.g.
   <minimize metric="max_nlg_force_N" .../>) to choose among them.
   Verified at full fidelity the optimum rotates faster than the reduced model predicts: 16.1 deg/s
-  against 12.0 deg/s 0.3 s after the stroke (the nose gear's peak 318 kN against 347 kN).
+  against 12.0 deg/s 0.3 s after the stroke (the nose gear's peak 318 kN against 347 kN). The
+  default model's reduced tyres are its analytic ones, not yet its FE tyres' image: on a copy
+  calibrated with `catapult calibrate` (the FE tyres' static curves as <load_point> rows) the
+  optimum moves to 1.57e-4 m^2, 0.74e-4 m^2, 32.7 deg (11 iterations, 84 launches) and its
+  verification agrees: 12.6 against 12.0 deg/s, 294 against 298 kN. Optimise on a calibrated
+  model when the verification matters.
   The run ends at 3.2 s: 0.44 s after the stroke end (2.76 s), past the target's time.
 -->
 <optimization model="../models/uav20t.xml" fidelity="reduced" verify="full">
