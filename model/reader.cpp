@@ -497,10 +497,12 @@ private:
             const GearSpec& g = m.gears[i];
             const OleoStrutParams& o = g.oleo;
             const AnalyticTyreParams& t = g.tyre;
-            if (!(t.rim_radius < t.outer_radius)) {
+            // Against outer_radius as written (a calibrated tyre's analytic
+            // radius is its load_radius, the FE mesh's the written one).
+            if (!(t.rim_radius < g.fe_tyre.mesh_outer_radius)) {
                 fail(at_.tyres[i], "rim_radius",
                      "rim_radius " + show("tyre", "rim_radius", t.rim_radius) + " is not < outer_radius " +
-                         show("tyre", "outer_radius", t.outer_radius) + "; the rim must fit inside the tyre");
+                         show("tyre", "outer_radius", g.fe_tyre.mesh_outer_radius) + "; the rim must fit inside the tyre");
             }
             if (g.wheels == 2 && g.wheel_spacing < t.section_width) {
                 fail(at_.gears[i], "wheel_spacing",

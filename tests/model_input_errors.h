@@ -23,6 +23,21 @@ inline std::string defaultText() {
     return s.str();
 }
 
+/// The default model without its tyres' calibration (the <load_point> rows
+/// and load_radius that `catapult calibrate` wrote): the tyres on their
+/// analytic curves, for tests that write rows of their own.
+inline std::string uncalibratedText() {
+    std::istringstream in(defaultText());
+    std::string out, line;
+    while (std::getline(in, line)) {
+        if (line.find("<load_point ") != std::string::npos) continue;
+        const std::size_t at = line.find(" load_radius=\"");
+        if (at != std::string::npos) line.erase(at, line.find('"', at + 15) + 1 - at);
+        out += line + "\n";
+    }
+    return out;
+}
+
 /// `text` with the first `from` replaced by `to` (which must be there).
 inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
     const std::size_t at = text.find(from);

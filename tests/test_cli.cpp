@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "tests/model_input_errors.h"
 #include "tests/scratch_files.h"
 
 namespace {
@@ -39,6 +40,14 @@ Result run(const std::string& args) {
 
 fs::path scratch(const std::string& name) { return catapult::test_files::scratch("cli", name); }
 using catapult::test_files::readFile;
+
+// The default model without its tyres' calibration rows, written once: its
+// tyres on their analytic curves, which --set can soften.
+std::string uncalibratedModel() {
+    const std::string path = scratch("uncalibrated.xml").string();
+    if (!fs::exists(path)) std::ofstream(path) << catapult::test_models::uncalibratedText();
+    return path;
+}
 
 // The default model with one line replaced; returns the file and the line number.
 std::pair<std::string, int> badModel(const std::string& name, const std::string& find, const std::string& replace) {
@@ -265,9 +274,10 @@ TEST(Cli, BadOverrideWritesNothing) {
 
 TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
     // Nose tyres a tenth as stiff hold the hook-up but are pressed down to
-    // their rims by the launch bar's pull after release.
+    // their rims by the launch bar's pull after release (on the analytic
+    // curve: the default model without its calibration rows).
     const fs::path dir = scratch("run_failed");
-    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() +
+    const Result r = run("run " + uncalibratedModel() + " --fidelity reduced --quiet --out " + dir.string() +
                          " --set \"gear[nose]/tyre@stiffness=0.25 MN/m\"");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("gear nose tyre"), std::string::npos) << r.output;
@@ -278,7 +288,7 @@ TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
 
 TEST(Cli, TyreOnItsRimAtHookupIsAnInputError) {
     const fs::path dir = scratch("on_rims");
-    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() +
+    const Result r = run("run " + uncalibratedModel() + " --fidelity reduced --quiet --out " + dir.string() +
                          " --set \"gear[nose]/tyre@stiffness=0.05 MN/m\"");
     EXPECT_EQ(r.status, 2) << r.output;
     EXPECT_NE(r.output.find("pressed down to its rim in the tensioned hook-up"), std::string::npos) << r.output;

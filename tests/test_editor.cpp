@@ -10,6 +10,7 @@
 
 #include "model/errors.h"
 #include "model/reader.h"
+#include "tests/model_input_errors.h"
 
 namespace catapult {
 namespace {
@@ -240,7 +241,8 @@ namespace catapult {
 namespace {
 
 TEST(ModelEditor, SetRowsReplacesTheRowsAndKeepsEverythingElse) {
-    ModelDocument doc = defaultDocument();
+    // On the default model without its calibration rows.
+    ModelDocument doc = ModelDocument::parse(test_models::uncalibratedText(), kModel);
     const std::string before = doc.text();
     doc.setRows("gear[nose]/tyre", "load_point",
                 {"deflection=\"0 mm\" load=\"0 kN\"", "deflection=\"20 mm\" load=\"30 kN\"", "deflection=\"50 mm\" load=\"90 kN\""});

@@ -81,7 +81,10 @@ TEST_P(HookupAngle, AssemblesAtTheSpecifiedLaunchBarAngle) {
     EXPECT_NEAR(b.gear_loads, expected, 1e-3 * expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(AcrossTheRange, HookupAngle, ::testing::Values(30.0, 42.5, 55.0));
+// Up to 52 deg: on the calibrated tyres' inflated radii (load_radius, the
+// FE tyres') the bar meets the deck between 53 and 54 deg as the hook-up
+// settles, short of the schema's 55 (Cli.UnassemblableLaunchBarAngleIsAnInputError).
+INSTANTIATE_TEST_SUITE_P(AcrossTheRange, HookupAngle, ::testing::Values(30.0, 42.5, 52.0));
 
 }  // namespace
 }  // namespace catapult

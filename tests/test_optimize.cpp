@@ -274,15 +274,15 @@ TEST(OptimizeLaunch, TargetsMadeByTheModelAreRecoveredFromThirtyPercentAway) {
 
 TEST(OptimizeLaunch, AnActiveConstraintIsRespectedAtTheOptimum) {
     // Maximise the pitch rate 0.3 s after the stroke over the bar angle in
-    // [32, 36] deg with the nose gear's peak force at most 380 kN: between 32
-    // and 36 deg the rate grows with the angle (11.8 to 14.5 deg/s) and so does
-    // the force (341 to 423 kN), so the limit binds, near 34 deg.
+    // [30, 33] deg with the nose gear's peak force at most 310 kN: between 30
+    // and 33 deg the rate grows with the angle (13.7 to 15.4 deg/s) and so does
+    // the force (285 to 334 kN), so the limit binds, near 31.6 deg.
     const std::string file = studyFile(
         "active",
         "  <set path=\"simulation@t_end\" value=\"3.2 s\"/>\n"
-        "  <variable path=\"launch_bar@angle\" lower=\"32 deg\" upper=\"36 deg\" start=\"33 deg\" scale=\"2 deg\"/>\n"
+        "  <variable path=\"launch_bar@angle\" lower=\"30 deg\" upper=\"33 deg\" start=\"30.5 deg\" scale=\"2 deg\"/>\n"
         "  <objective><maximize series=\"pitch_rate_dps\" event=\"stroke_end\" at=\"0.3 s\" scale=\"1 deg/s\"/></objective>\n"
-        "  <constraint metric=\"max_nlg_force_N\" upper=\"380 kN\"/>\n",
+        "  <constraint metric=\"max_nlg_force_N\" upper=\"310 kN\"/>\n",
         "reduced");
     OptimizeOptions o;
     o.out = scratch("active_out").string();
@@ -291,11 +291,11 @@ TEST(OptimizeLaunch, AnActiveConstraintIsRespectedAtTheOptimum) {
     EXPECT_TRUE(res.nlp.success) << res.nlp.status_name;
     const nlohmann::json j = nlohmann::json::parse(readFile(o.out + "/result.json"));
     const double force = j["constraints"][0]["value"];
-    EXPECT_LE(force, 380e3 * (1 + 1e-4)) << "the study's constraint tolerance, 1e-4 of the limit";
-    EXPECT_GE(force, 380e3 * 0.999) << "the limit binds";
+    EXPECT_LE(force, 310e3 * (1 + 1e-4)) << "the study's constraint tolerance, 1e-4 of the limit";
+    EXPECT_GE(force, 310e3 * 0.999) << "the limit binds";
     const double angle = j["variables"][0]["optimum"];
-    EXPECT_GT(angle, 33.5);
-    EXPECT_LT(angle, 34.5);
+    EXPECT_GT(angle, 31.0);
+    EXPECT_LT(angle, 32.0);
     EXPECT_TRUE(j["constraints"][0]["active"].get<bool>());
     EXPECT_TRUE(res.verified);  // verify="reduced"
     EXPECT_TRUE(fs::exists(o.out + "/verify/summary.json"));

@@ -104,7 +104,8 @@ TEST(ReadModel, DefaultModelMatchesTheReferenceSheet) {
         EXPECT_DOUBLE_EQ(g->oleo.Cd_compression, 0.8);
         EXPECT_DOUBLE_EQ(g->oleo.return_area_extension, 2.0e-4);
         EXPECT_DOUBLE_EQ(g->oleo.Cd_return_extension, 0.7);
-        EXPECT_DOUBLE_EQ(g->tyre.outer_radius, 0.381);
+        EXPECT_DOUBLE_EQ(g->fe_tyre.mesh_outer_radius, 0.381);  // as written; the analytic tyre's is its load_radius
+        EXPECT_FALSE(g->tyre.table_load.empty()) << "the reduced tyre follows the FE tyre's calibrated rows";
         EXPECT_DOUBLE_EQ(g->tyre.section_width, 0.292);
         EXPECT_DOUBLE_EQ(g->tyre.pressure, 2.1e6);
         EXPECT_DOUBLE_EQ(g->tyre.stiffness, 1.6e6);
@@ -112,7 +113,8 @@ TEST(ReadModel, DefaultModelMatchesTheReferenceSheet) {
     }
 
     // Tyres
-    EXPECT_DOUBLE_EQ(n.tyre.outer_radius, 0.279);
+    EXPECT_DOUBLE_EQ(n.fe_tyre.mesh_outer_radius, 0.279);
+    EXPECT_FALSE(n.tyre.table_load.empty());
     EXPECT_DOUBLE_EQ(n.tyre.section_width, 0.168);
     EXPECT_DOUBLE_EQ(n.tyre.pressure, 2.4e6);
     EXPECT_DOUBLE_EQ(n.tyre.stiffness, 2.5e6);
@@ -424,7 +426,7 @@ namespace {
 const char* kNoseTyreEnd = "spin_inertia=\"0.55 kg*m^2\">";
 
 TEST(ReadModel, TyreLoadDeflectionRowsReplaceTheAnalyticCurve) {
-    const std::string t = replaced(defaultText(), kNoseTyreEnd,
+    const std::string t = replaced(uncalibratedText(), kNoseTyreEnd,
                                    "spin_inertia=\"0.55 kg*m^2\">\n"
                                    "      <load_point deflection=\"0 mm\" load=\"0 kN\"/>\n"
                                    "      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
@@ -442,7 +444,7 @@ TEST(ReadModel, TyreLoadDeflectionRowsReplaceTheAnalyticCurve) {
 
 TEST(ReadModelErrors, TyreLoadDeflectionRules) {
     auto rows = [](const std::string& inner) {
-        return replaced(defaultText(), kNoseTyreEnd, std::string("spin_inertia=\"0.55 kg*m^2\">\n") + inner);
+        return replaced(uncalibratedText(), kNoseTyreEnd, std::string("spin_inertia=\"0.55 kg*m^2\">\n") + inner);
     };
     {
         const std::string t = rows("      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
@@ -501,7 +503,7 @@ namespace catapult {
 namespace {
 
 TEST(ReadModel, ACalibratedCurveCountsFromItsLoadRadiusWhileTheMeshKeepsTheOuterRadius) {
-    const std::string t = replaced(defaultText(), "spin_inertia=\"0.55 kg*m^2\">",
+    const std::string t = replaced(uncalibratedText(), "spin_inertia=\"0.55 kg*m^2\">",
                                    "spin_inertia=\"0.55 kg*m^2\" load_radius=\"0.2878 m\">\n"
                                    "      <load_point deflection=\"0 mm\" load=\"0 kN\"/>\n"
                                    "      <load_point deflection=\"50 mm\" load=\"70 kN\"/>\n");

@@ -8,25 +8,22 @@
   verify/ and compared with the reduced prediction in result.json.
 
   Target: a pitch rate of 12 deg/s nose-up 0.3 s after the end of the power stroke (A). The
-  default launch rotates at 14.3 deg/s then; 12 deg/s takes the aircraft from its deck attitude to
+  default launch rotates at 15.0 deg/s then; 12 deg/s takes the aircraft from its deck attitude to
   the fly-away attitude of about 10-12 deg within the first second after the stroke without the
   overshoot a faster rotation brings (the default run is at 18 deg, and climbing in pitch, 2.2 s
   after the stroke).
   Limit: the peak nose gear deck force at most 360 kN, 1.84 times the aircraft's weight (A: an
   assumed nose gear limit load; the reference data give none). The default launch breaks it: it
-  peaks at 402 kN just after the release, so the start is infeasible and the optimiser must lower
+  peaks at 369 kN just after the release, so the start is infeasible and the optimiser must lower
   the release transient (a smaller bar angle or compression orifice) while keeping the rotation.
   One target and three variables: the launches that meet it form a surface, and the optimum is the
-  point of it the solver reaches from the start (the limit is then not binding: 347 kN at 32.4 deg,
-  2.90e-4 and 1.23e-4 m^2, after 10 iterations and 81 launches). Add a term (e.g.
+  point of it the solver reaches from the start (the limit is then not binding: 298 kN at 32.7 deg,
+  1.57e-4 and 0.74e-4 m^2, after 11 iterations and 84 launches). Add a term (e.g.
   <minimize metric="max_nlg_force_N" .../>) to choose among them.
-  Verified at full fidelity the optimum rotates faster than the reduced model predicts: 16.1 deg/s
-  against 12.0 deg/s 0.3 s after the stroke (the nose gear's peak 318 kN against 347 kN). The
-  default model's reduced tyres are its analytic ones, not yet its FE tyres' image: on a copy
-  calibrated with `catapult calibrate` (the FE tyres' static curves as <load_point> rows) the
-  optimum moves to 1.57e-4 m^2, 0.74e-4 m^2, 32.7 deg (11 iterations, 84 launches) and its
-  verification agrees: 12.6 against 12.0 deg/s, 294 against 298 kN. Optimise on a calibrated
-  model when the verification matters.
+  Verified at full fidelity (the model's reduced tyres are its FE tyres' static curves, written by
+  `catapult calibrate`): 12.6 deg/s against the predicted 12.0, the nose gear's peak 294 kN against
+  298 kN. (On the analytic tyres the model had before, the same study's verification parted from
+  its prediction: 16.1 against 12.0 deg/s.)
   The run ends at 3.2 s: 0.44 s after the stroke end (2.76 s), past the target's time.
 -->
 <optimization model="../models/uav20t.xml" fidelity="reduced" verify="full">

@@ -7,7 +7,7 @@
     catapult sweep data/studies/table2.xml [--jobs N]
   and plot with scripts/plot.py results/table2.
   Reduced fidelity: at full fidelity (--fidelity full) only the 35 deg case runs through; from
-  40 deg on the nose gear's load after the release (520 kN at 40 deg, 790 kN at 50 deg in the
+  40 deg on the nose gear's load after the release (458 kN at 40 deg, 643 kN at 50 deg in the
   reduced model, on two 22x6.6-10 tyres) crushes the FE nose tyres, and the run stops with a rubber
   element inverted at 0.38-0.41 s (recorded as a failed case).
 -->
