@@ -54,7 +54,24 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="65 kN*s/m"/>
     <tyre outer_radius="0.279 m" rim_radius="0.127 m" section_width="0.168 m" pressure="2.4 MPa"
           stiffness="2.5 MN/m" stiffening_deflection="0.05 m" damping="3 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.55 kg*m^2">
+          rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.55 kg*m^2" load_radius="0.28555 m">
+      <!-- The reduced model's tyre is the FE tyre's image: its static load-deflection curve, pressed on the
+           flat deck from the inflated radius load_radius to 68 % of the section height, written by
+           `catapult calibrate` (stiffness, stiffening_deflection: the analytic curve, used without rows). -->
+      <load_point deflection="0.00 mm" load="0.000 kN"/>
+      <load_point deflection="4.56 mm" load="1.855 kN"/>
+      <load_point deflection="9.12 mm" load="6.767 kN"/>
+      <load_point deflection="15.20 mm" load="14.778 kN"/>
+      <load_point deflection="22.80 mm" load="25.642 kN"/>
+      <load_point deflection="30.40 mm" load="38.375 kN"/>
+      <load_point deflection="39.52 mm" load="55.300 kN"/>
+      <load_point deflection="48.64 mm" load="73.188 kN"/>
+      <load_point deflection="57.76 mm" load="92.533 kN"/>
+      <load_point deflection="66.88 mm" load="112.546 kN"/>
+      <load_point deflection="76.00 mm" load="134.891 kN"/>
+      <load_point deflection="85.12 mm" load="158.227 kN"/>
+      <load_point deflection="94.24 mm" load="182.607 kN"/>
+      <load_point deflection="103.36 mm" load="206.869 kN"/>
       <!-- The FE tyre (full fidelity), A: 7.1 kg of rubber and fabric, 0.40 kg*m^2 of the 0.55 about the axle.
            The beads (bead wire, filler and the lower sidewall over them) are twice the sidewall's thickness:
            with 8 mm beads the sidewall rolled over the bead and crushed it at 62 % of the section height.
@@ -85,7 +102,21 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2" load_radius="0.39967 m">
+      <load_point deflection="0.00 mm" load="0.000 kN"/>
+      <load_point deflection="5.91 mm" load="4.614 kN"/>
+      <load_point deflection="11.82 mm" load="13.017 kN"/>
+      <load_point deflection="19.70 mm" load="26.802 kN"/>
+      <load_point deflection="29.55 mm" load="47.826 kN"/>
+      <load_point deflection="39.40 mm" load="69.910 kN"/>
+      <load_point deflection="51.22 mm" load="100.000 kN"/>
+      <load_point deflection="63.04 mm" load="132.092 kN"/>
+      <load_point deflection="74.86 mm" load="167.683 kN"/>
+      <load_point deflection="86.68 mm" load="205.162 kN"/>
+      <load_point deflection="98.50 mm" load="244.785 kN"/>
+      <load_point deflection="110.32 mm" load="286.745 kN"/>
+      <load_point deflection="122.14 mm" load="329.451 kN"/>
+      <load_point deflection="133.96 mm" load="368.810 kN"/>
       <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping as the nose
            tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
            the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
@@ -107,7 +138,21 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2">
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2" load_radius="0.39967 m">
+      <load_point deflection="0.00 mm" load="0.000 kN"/>
+      <load_point deflection="5.91 mm" load="4.614 kN"/>
+      <load_point deflection="11.82 mm" load="13.017 kN"/>
+      <load_point deflection="19.70 mm" load="26.802 kN"/>
+      <load_point deflection="29.55 mm" load="47.826 kN"/>
+      <load_point deflection="39.40 mm" load="69.910 kN"/>
+      <load_point deflection="51.22 mm" load="100.000 kN"/>
+      <load_point deflection="63.04 mm" load="132.092 kN"/>
+      <load_point deflection="74.86 mm" load="167.683 kN"/>
+      <load_point deflection="86.68 mm" load="205.162 kN"/>
+      <load_point deflection="98.50 mm" load="244.785 kN"/>
+      <load_point deflection="110.32 mm" load="286.745 kN"/>
+      <load_point deflection="122.14 mm" load="329.451 kN"/>
+      <load_point deflection="133.96 mm" load="368.810 kN"/>
       <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping as the nose
            tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
            the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
