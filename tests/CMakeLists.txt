@@ -78,5 +78,5 @@ endif()
 # GCC bug 105593 (see the top-level CMakeLists.txt): Eigen's AVX-512 dense
 # solvers inlined into these files draw a false "'__Y' is used uninitialized".
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
-  set_source_files_properties(test_convergence.cpp fe/test_membrane.cpp test_optimize.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
+  set_source_files_properties(test_convergence.cpp fe/test_membrane.cpp fe/test_hex8.cpp fe/test_plastic_hex8.cpp test_optimize.cpp PROPERTIES COMPILE_OPTIONS -Wno-uninitialized)
 endif()
