@@ -191,6 +191,9 @@ OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOpt
         throw InputError(study.file, first.line, "the run at the start never reaches it: " + first.message);
 
     fs::create_directories(options.out);
+    // A folder of an earlier optimisation is this one's now: its verify/
+    // must not stand beside a result that did not make it.
+    fs::remove_all(fs::path(options.out) / "verify");
     History history(study, (fs::path(options.out) / "history.csv").string());
     history.add(1, "start", start, first);
 

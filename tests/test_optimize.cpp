@@ -249,6 +249,7 @@ TEST(OptimizeLaunch, TargetsMadeByTheModelAreRecoveredFromThirtyPercentAway) {
     OptimizeOptions o;
     o.out = scratch("identify_out").string();
     o.jobs = 2;
+    fs::create_directories(o.out + "/verify");  // an earlier optimisation's, to be cleared
     const OptimizeResult res = runOptimization(readOptimization(file), o);
     EXPECT_TRUE(res.nlp.success) << res.nlp.status_name << ": " << res.nlp.status_message;
     ASSERT_EQ(res.nlp.x.size(), 3u);
@@ -269,7 +270,7 @@ TEST(OptimizeLaunch, TargetsMadeByTheModelAreRecoveredFromThirtyPercentAway) {
     EXPECT_NE(optimum.find("<!--"), std::string::npos);
     const ModelDocument doc = ModelDocument::load(o.out + "/optimum.xml");
     EXPECT_NEAR(loadModel(o.out + "/optimum.xml").launch_bar.angle, res.nlp.x[2], 1e-12);
-    EXPECT_FALSE(fs::exists(o.out + "/verify"));  // verify="none"
+    EXPECT_FALSE(fs::exists(o.out + "/verify"));  // verify="none": and the earlier one is gone
 }
 
 TEST(OptimizeLaunch, AnActiveConstraintIsRespectedAtTheOptimum) {
