@@ -324,6 +324,24 @@ Evaluation FdNlp::call(const std::vector<double>& x, const char* purpose) {
     return e;
 }
 
+// The one-sided formulas at x_i and x_i + a (and at p1, p2), a of either
+// sign: two-point (first order) and the quadratic through three points
+// (second order; (−3F(x) + 4F(x+a) − F(x+2a)) / (2a) when p2 − x = 2(p1 − x)).
+Difference twoPoint(double xi, double a) { return {{xi, xi + a}, {-1 / a, 1 / a}}; }
+Difference threePoint(double xi, double p1, double p2) {
+    const double a = p1 - xi, b = p2 - xi;
+    return {{xi, p1, p2}, {-(a + b) / (a * b), b / (a * (b - a)), -a / (b * (b - a))}};
+}
+
+// Requests for the points of d (variable i moved from x), x itself as a point.
+void addStencil(std::vector<Request>& requests, const std::vector<double>& x, std::size_t i, const Difference& d) {
+    for (double p : d.points) {
+        std::vector<double> xp = x;
+        xp[i] = p;
+        requests.push_back({std::move(xp), p == x[i] ? "point" : "gradient"});
+    }
+}
+
 // The difference formula for ∂F/∂x_i at x_i (header: forward or central,
 // turned one-sided where a step would leave the bounds). Weights are computed
 // from the points actually reached in floating point, p − x_i, not from h.
@@ -331,37 +349,29 @@ Difference FdNlp::difference(std::size_t i, double xi) const {
     const NlpVariable& v = variables_[i];
     const double h = settings_.relative_step * v.scale;
     auto inside = [&](double p) { return p >= v.lower && p <= v.upper; };
-    // The one-sided formulas at x_i and x_i + a (and x_i + b), a (and b) of
-    // either sign.
-    auto twoPoint = [&](double a) -> Difference { return {{xi, xi + a}, {-1 / a, 1 / a}}; };
-    auto threePoint = [&](double p1, double p2) -> Difference {
-        const double a = p1 - xi, b = p2 - xi;
-        // The quadratic through the three points: (−3F(x) + 4F(x+a) − F(x+2a)) / (2a) when b = 2a.
-        return {{xi, p1, p2}, {-(a + b) / (a * b), b / (a * (b - a)), -a / (b * (b - a))}};
-    };
     const double room_up = v.upper - xi, room_down = xi - v.lower;
     const double wider = room_up >= room_down ? room_up : -room_down;  // signed room on the wider side
     if (settings_.scheme == DifferenceScheme::Forward) {
-        if (inside(xi + h)) return twoPoint((xi + h) - xi);
-        if (inside(xi - h)) return twoPoint((xi - h) - xi);
+        if (inside(xi + h)) return twoPoint(xi, (xi + h) - xi);
+        if (inside(xi - h)) return twoPoint(xi, (xi - h) - xi);
         // Bounds narrower than h on both sides: the step shrinks to the
         // wider side's room (to nothing for a fixed variable).
         if (wider == 0) return {};
-        return twoPoint(wider);
+        return twoPoint(xi, wider);
     }
     if (inside(xi - h) && inside(xi + h)) {
         const double up = xi + h, down = xi - h;
         return {{up, down}, {1 / (up - down), -1 / (up - down)}};
     }
-    if (inside(xi + 2 * h)) return threePoint(xi + h, xi + 2 * h);
-    if (inside(xi - 2 * h)) return threePoint(xi - h, xi - 2 * h);
+    if (inside(xi + 2 * h)) return threePoint(xi, xi + h, xi + 2 * h);
+    if (inside(xi - 2 * h)) return threePoint(xi, xi - h, xi - 2 * h);
     // Bounds narrower than 2h on both sides: h shrinks so that x_i + 2h is
     // the bound on the wider side (nothing to do for a fixed variable; the
     // two-point formula when that room is too few ulps for a middle point).
     if (wider == 0) return {};
     const double p2 = wider > 0 ? v.upper : v.lower, p1 = xi + wider / 2;
-    if (p1 == xi || p1 == p2) return twoPoint(p2 - xi);
-    return threePoint(p1, p2);
+    if (p1 == xi || p1 == p2) return twoPoint(xi, p2 - xi);
+    return threePoint(xi, p1, p2);
 }
 
 // ∇f and the Jacobian of g (either may be null) at y, from one stencil.
@@ -373,15 +383,7 @@ bool FdNlp::derivatives(const Number* y, Number* grad_f, Number* jac_g) {
     std::vector<Request> requests;
     for (std::size_t i = 0; i < n; ++i) {
         diffs[i] = difference(i, x[i]);
-        for (double p : diffs[i].points) {
-            if (p == x[i]) {
-                requests.push_back({x, "point"});
-                continue;
-            }
-            std::vector<double> xp = x;
-            xp[i] = p;
-            requests.push_back({std::move(xp), "gradient"});
-        }
+        addStencil(requests, x, i, diffs[i]);
         for (double w : diffs[i].weights) {
             if (!std::isfinite(w)) {
                 // h is below the resolution of x_i: no difference can be formed.
@@ -410,22 +412,11 @@ bool FdNlp::derivatives(const Number* y, Number* grad_f, Number* jac_g) {
         if (failed_side == 0) continue;
         const NlpVariable& v = variables_[i];
         const double h = -failed_side * settings_.relative_step * v.scale;
-        const int order = settings_.scheme == DifferenceScheme::Forward ? 1 : 2;
-        const double far = x[i] + order * h;
+        const double far = x[i] + (settings_.scheme == DifferenceScheme::Forward ? 1 : 2) * h;
         if (far < v.lower || far > v.upper) continue;
-        Difference d;
-        if (order == 1) {
-            const double a = (x[i] + h) - x[i];
-            d = {{x[i], x[i] + h}, {-1 / a, 1 / a}};
-        } else {
-            const double a = (x[i] + h) - x[i], b = far - x[i];
-            d = {{x[i], x[i] + h, far}, {-(a + b) / (a * b), b / (a * (b - a)), -a / (b * (b - a))}};
-        }
-        for (double p : d.points) {
-            xp[i] = p;
-            retry.push_back({xp, p == x[i] ? "point" : "gradient"});
-        }
-        diffs[i] = d;
+        diffs[i] = settings_.scheme == DifferenceScheme::Forward ? twoPoint(x[i], (x[i] + h) - x[i])
+                                                                  : threePoint(x[i], x[i] + h, far);
+        addStencil(retry, x, i, diffs[i]);
     }
     if (!retry.empty()) evaluateAll(retry);
     if (grad_f) std::fill(grad_f, grad_f + n, 0.0);

@@ -77,32 +77,41 @@ public:
         return v;
     }
 
+    // A series column at a time after an event: `series` and `event` read
+    // from `where`, `at` from `when` (the same element, or a profile's point).
+    Metric seriesMetric(const XMLElement* where, const XMLElement* when) const {
+        Metric m;
+        m.line = when->GetLineNum();
+        m.series = true;
+        m.key = required(where, "series", "a time-series column, e.g. pitch_rate_dps");
+        if (std::find(seriesColumns().begin(), seriesColumns().end(), m.key) == seriesColumns().end())
+            fail(where, fmt::format("<{}> series '{}' is not a column of the run{}", where->Name(), m.key,
+                                    schema::suggest(m.key, seriesColumns())));
+        m.event = where->Attribute("event") ? trimmed(where->Attribute("event")) : std::string("start");
+        if (std::find(events().begin(), events().end(), m.event) == events().end())
+            fail(where, fmt::format("<{}> event '{}' is not one of: {}", where->Name(), m.event, join(events())));
+        m.at = quantity(when, "at", "s", "the time after the event, e.g. 0.3 s");
+        if (m.event == "start" && m.at < 0)
+            fail(when, fmt::format("<{}> attribute 'at': {} s is before the start of the run", when->Name(), m.at));
+        m.unit = metricUnit(m.key);
+        return m;
+    }
+
     // metric="KEY", or series="COLUMN" event="E" at="T"; `extra` are the element's other attributes.
     Metric metric(const XMLElement* e, std::set<std::string> extra) const {
-        Metric m;
-        m.line = e->GetLineNum();
         if (e->Attribute("series")) {
             extra.insert({"series", "event", "at"});
             allow(e, extra, {});
-            m.series = true;
-            m.key = required(e, "series", "a time-series column, e.g. pitch_rate_dps");
-            if (std::find(seriesColumns().begin(), seriesColumns().end(), m.key) == seriesColumns().end())
-                fail(e, fmt::format("<{}> series '{}' is not a column of the run{}", e->Name(), m.key,
-                                    schema::suggest(m.key, seriesColumns())));
-            m.event = e->Attribute("event") ? trimmed(e->Attribute("event")) : std::string("start");
-            if (std::find(events().begin(), events().end(), m.event) == events().end())
-                fail(e, fmt::format("<{}> event '{}' is not one of: {}", e->Name(), m.event, join(events())));
-            m.at = quantity(e, "at", "s", "the time after the event, e.g. 0.3 s");
-            if (m.event == "start" && m.at < 0)
-                fail(e, fmt::format("<{}> attribute 'at': {} s is before the start of the run", e->Name(), m.at));
-        } else {
-            extra.insert("metric");
-            allow(e, extra, {});
-            m.key = required(e, "metric", "a summary key such as max_nlg_force_N, or series=\"...\" with event and at");
-            if (std::find(summaryKeys().begin(), summaryKeys().end(), m.key) == summaryKeys().end())
-                fail(e, fmt::format("<{}> metric '{}' is not a numeric summary key of the run{}", e->Name(), m.key,
-                                    schema::suggest(m.key, summaryKeys())));
+            return seriesMetric(e, e);
         }
+        extra.insert("metric");
+        allow(e, extra, {});
+        Metric m;
+        m.line = e->GetLineNum();
+        m.key = required(e, "metric", "a summary key such as max_nlg_force_N, or series=\"...\" with event and at");
+        if (std::find(summaryKeys().begin(), summaryKeys().end(), m.key) == summaryKeys().end())
+            fail(e, fmt::format("<{}> metric '{}' is not a numeric summary key of the run{}", e->Name(), m.key,
+                                schema::suggest(m.key, summaryKeys())));
         m.unit = metricUnit(m.key);
         return m;
     }
@@ -171,23 +180,10 @@ public:
         } else if (name == "profile") {
             t.kind = ObjectiveTerm::Kind::Profile;
             allow(e, {"series", "event", "tolerance"}, {"point"});
-            const std::string key = required(e, "series", "a time-series column, e.g. pitch_rate_dps");
             for (const XMLElement* p = e->FirstChildElement("point"); p; p = p->NextSiblingElement("point")) {
                 allow(p, {"at", "value"}, {});
-                // Each point is a series metric at its own time after the profile's event.
-                tinyxml2::XMLDocument scratch;
-                XMLElement* probe = scratch.NewElement("profile");
-                probe->SetAttribute("series", key.c_str());
-                if (const char* ev = e->Attribute("event")) probe->SetAttribute("event", ev);
-                probe->SetAttribute("at", p->Attribute("at") ? p->Attribute("at") : "");
-                Metric m = [&] {
-                    try {
-                        return metric(probe, {});
-                    } catch (const InputError& err) {
-                        throw InputError(file_, p->GetLineNum(), err.detail);
-                    }
-                }();
-                m.line = p->GetLineNum();
+                // Each point is the profile's series at its own time after the profile's event.
+                const Metric m = seriesMetric(e, p);
                 t.values.push_back(quantity(p, "value", m.unit, "the target value at that time"));
                 t.metrics.push_back(m);
             }

@@ -73,8 +73,10 @@ public:
         }
         e.ran = true;
         std::string why;
+        // Each metric q_k of a term adds per·φ(q_k) to f (per = 1/N over the
+        // term's N metrics) and per·φ'(q_k) to its chain-rule weights.
         for (const ObjectiveTerm& t : study_.objective) {
-            double sum = 0;
+            const double per = 1.0 / static_cast<double>(t.metrics.size());
             for (std::size_t k = 0; k < t.metrics.size(); ++k) {
                 const std::optional<double> v = metricValue(e.run, t.metrics[k], why);
                 if (!v) {
@@ -82,27 +84,22 @@ public:
                     e.line = t.metrics[k].line;
                     return e;
                 }
-                e.terms.push_back(*v);
-                const double per = 1.0 / static_cast<double>(t.metrics.size());
+                double phi = 0, slope = 0;
                 switch (t.kind) {
                 case ObjectiveTerm::Kind::Target:
                 case ObjectiveTerm::Kind::Profile: {
                     const double r = (*v - t.values[k]) / t.scale;
-                    sum += r * r;
-                    e.weights.push_back(per * 2 * r / t.scale);
+                    phi = r * r;
+                    slope = 2 * r / t.scale;
                     break;
                 }
-                case ObjectiveTerm::Kind::Minimize:
-                    sum += *v / t.scale;
-                    e.weights.push_back(per / t.scale);
-                    break;
-                case ObjectiveTerm::Kind::Maximize:
-                    sum -= *v / t.scale;
-                    e.weights.push_back(-per / t.scale);
-                    break;
+                case ObjectiveTerm::Kind::Minimize: phi = *v / t.scale, slope = 1 / t.scale; break;
+                case ObjectiveTerm::Kind::Maximize: phi = -*v / t.scale, slope = -1 / t.scale; break;
                 }
+                e.terms.push_back(*v);
+                e.weights.push_back(per * slope);
+                e.objective += per * phi;
             }
-            e.objective += sum / static_cast<double>(t.metrics.size());
         }
         for (const OptimizationConstraint& c : study_.constraints) {
             const std::optional<double> v = metricValue(e.run, c.metric, why);
@@ -121,13 +118,6 @@ private:
     const OptimizationStudy& study_;
     ModelDocument base_;
 };
-
-std::string csvField(const std::string& s) {
-    if (s.find_first_of(",\"\n") == std::string::npos) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c == '\n' ? ' ' : c);
-    return q + "\"";
-}
 
 std::string number(double v) { return fmt::format("{:.10g}", v); }
 
@@ -169,12 +159,8 @@ private:
     std::vector<double> units_;
 };
 
-nlohmann::json summaryOf(const LaunchResult& r) {
-    nlohmann::json j = nlohmann::json::object();
-    for (const auto& [k, v] : r.summary) j[k] = v ? nlohmann::json(*v) : nlohmann::json(nullptr);
-    j["fidelity"] = r.fidelity;
-    return j;
-}
+// The run's summary as its run folder's summary.json has it.
+nlohmann::json summaryOf(const LaunchResult& r) { return nlohmann::json::parse(summaryJson(r)); }
 
 }  // namespace
 

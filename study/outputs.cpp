@@ -23,6 +23,14 @@ void writeFileAtomic(const std::string& path, const std::string& text) {
     fs::rename(tmp, path);
 }
 
+std::string csvField(const std::string& s) {
+    const bool quote = s.find_first_of(",\"\r\n") != std::string::npos || (!s.empty() && (s.front() == ' ' || s.back() == ' '));
+    if (!quote) return s;
+    std::string q = "\"";
+    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+    return q + "\"";
+}
+
 std::string summaryJson(const LaunchResult& r) {
     static const char* kContract[] = {
         "release_time_s", "stroke_end_time_s", "liftoff_time_s", "end_speed_mps", "stroke_length_m",

@@ -14,6 +14,10 @@ void writeRunFolder(const std::string& dir, const LaunchResult& result, const st
 /// The summary as JSON text (keys of interfaces.md first).
 std::string summaryJson(const LaunchResult& result);
 
+/// A CSV field (RFC 4180): quoted when it holds a comma, a quote, a line
+/// break or spaces at its ends.
+std::string csvField(const std::string& s);
+
 /// Write text to path atomically (temporary file, then rename).
 void writeFileAtomic(const std::string& path, const std::string& text);
 

@@ -39,16 +39,6 @@ Json readJson(const std::string& path) {
     return Json::parse(f);
 }
 
-// A CSV field (RFC 4180): quoted when it holds a comma, a quote, a line
-// break or spaces at its ends.
-std::string field(const std::string& s) {
-    const bool quote = s.find_first_of(",\"\r\n") != std::string::npos || (!s.empty() && (s.front() == ' ' || s.back() == ' '));
-    if (!quote) return s;
-    std::string q = "\"";
-    for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-    return q + "\"";
-}
-
 std::string text(const Json& v) {
     if (v.is_null()) return "";
     if (v.is_string()) return v.get<std::string>();
@@ -144,8 +134,8 @@ std::string SweepSummary::csv() const {
             for (const auto& [k, v] : r->summary.items())
                 if (!v.is_array() && std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
     std::string csv = "case,status,message";
-    for (const std::string& p : study_.paths) csv += "," + field(p);
-    for (const std::string& k : keys) csv += "," + field(k);
+    for (const std::string& p : study_.paths) csv += "," + csvField(p);
+    for (const std::string& k : keys) csv += "," + csvField(k);
     csv += "\n";
     for (std::size_t i = 0; i < rows_.size(); ++i) {
         if (!rows_[i]) continue;  // not run yet
@@ -156,9 +146,9 @@ std::string SweepSummary::csv() const {
             const std::size_t eq = o.find('=');
             values[o.substr(0, eq)] = o.substr(eq + 1);  // the last one of a path wins, as in the model
         }
-        csv += field(c.name) + "," + (r.ok ? "ok" : "failed") + "," + field(r.message);
-        for (const std::string& p : study_.paths) csv += "," + field(values.count(p) ? values[p] : "");
-        for (const std::string& k : keys) csv += "," + field(r.summary.contains(k) ? text(r.summary[k]) : "");
+        csv += csvField(c.name) + "," + (r.ok ? "ok" : "failed") + "," + csvField(r.message);
+        for (const std::string& p : study_.paths) csv += "," + csvField(values.count(p) ? values[p] : "");
+        for (const std::string& k : keys) csv += "," + csvField(r.summary.contains(k) ? text(r.summary[k]) : "");
         csv += "\n";
     }
     return csv;

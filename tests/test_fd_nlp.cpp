@@ -233,11 +233,14 @@ TEST(FdNlp, AFitsGradientByItsTermsVanishesWhereTheFitIsExact) {
     ASSERT_TRUE(detail::fdNlpScaledDerivatives(v, {}, make(true), s, {1.0}, grad, jac, evaluations));
     const double chained = grad[0];
     const double h = 1e-2;
+    // The square's central difference is e²h²·(1 + O(h²)): 5 % is far above the 1e-4 of the next term.
     EXPECT_NEAR(plain, c * c * h * h, 0.05 * c * c * h * h) << "the square's central difference";
+    // The chain rule's weight 2(t − c) vanishes at x = 1 to round-off (eˣ at 1 is c itself).
     EXPECT_NEAR(chained, 0.0, 1e-12);
     // Away from the fit both agree with 2(t − c)t' (to the O(h²) of each).
     const double x1 = 1.3, exact = 2 * (std::exp(x1) - c) * std::exp(x1);
     ASSERT_TRUE(detail::fdNlpScaledDerivatives(v, {}, make(true), s, {x1}, grad, jac, evaluations));
+    // The central difference of eˣ is off by h²/6 ≈ 1.7e-5 of itself; 1e-3 leaves room.
     EXPECT_NEAR(grad[0], exact, 1e-3 * std::abs(exact));
 }
 

@@ -200,6 +200,7 @@ TEST(OptimizeGradient, TheFiniteDifferenceGradientAgreesWithAFinerOne) {
         // 2 %: the two differ by the O(h²) truncation (tiny) and the
         // integrator's error over the step (accuracy 1e-7 of rates of 10 deg/s).
         EXPECT_NEAR(coarse, fine, 0.02 * std::abs(fine)) << v.path << ": " << coarse << " vs " << fine;
+        // Measured 0.5 to 2.6 deg/s per scale: a tenth of the smallest says the metric depends on each.
         EXPECT_GT(std::abs(fine) * v.scale, 0.05) << v.path << ": the metric must depend on it";
     }
 }
@@ -269,6 +270,7 @@ TEST(OptimizeLaunch, TargetsMadeByTheModelAreRecoveredFromThirtyPercentAway) {
     const std::string optimum = readFile(o.out + "/optimum.xml");
     EXPECT_NE(optimum.find("<!--"), std::string::npos);
     const ModelDocument doc = ModelDocument::load(o.out + "/optimum.xml");
+    // Written with 17 significant digits: read back to round-off.
     EXPECT_NEAR(loadModel(o.out + "/optimum.xml").launch_bar.angle, res.nlp.x[2], 1e-12);
     EXPECT_FALSE(fs::exists(o.out + "/verify"));  // verify="none": and the earlier one is gone
 }
@@ -293,7 +295,8 @@ TEST(OptimizeLaunch, AnActiveConstraintIsRespectedAtTheOptimum) {
     const nlohmann::json j = nlohmann::json::parse(readFile(o.out + "/result.json"));
     const double force = j["constraints"][0]["value"];
     EXPECT_LE(force, 310e3 * (1 + 1e-4)) << "the study's constraint tolerance, 1e-4 of the limit";
-    EXPECT_GE(force, 310e3 * 0.999) << "the limit binds";
+    EXPECT_GE(force, 310e3 * 0.999) << "the limit binds (result.json calls it active within 1e-3 of it)";
+    // 301 kN at 31 deg, 317 kN at 32 deg: 310 kN in between.
     const double angle = j["variables"][0]["optimum"];
     EXPECT_GT(angle, 31.0);
     EXPECT_LT(angle, 32.0);
