@@ -1,10 +1,8 @@
 // ModelDocument: the model file's raw text and its parse; model paths; edits
 // of the raw text that keep comments and layout (reader.h).
 #include <algorithm>
-#include <atomic>
 #include <cctype>
 #include <charconv>
-#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -12,11 +10,11 @@
 #include <utility>
 
 #include <tinyxml2.h>
-#include <unistd.h>
 
 #include "model/reader.h"
 #include "model/schema.h"
 #include "model/units.h"
+#include "subsystems/common/atomic_file.h"
 
 namespace catapult {
 namespace {
@@ -510,30 +508,7 @@ void ModelDocument::setRows(const std::string& element_path,
     *this = next;
 }
 
-void ModelDocument::save(const std::string& path) const {
-    namespace fs = std::filesystem;
-    static std::atomic<unsigned> counter{0};
-    const fs::path target(path);
-    fs::path temporary = target;
-    temporary += ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-    {
-        std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-        out << text_;
-        out.close();
-        if (!out) {
-            std::error_code ignored;
-            fs::remove(temporary, ignored);
-            throw std::runtime_error("cannot write " + temporary.string());
-        }
-    }
-    std::error_code ec;
-    fs::rename(temporary, target, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(temporary, ignored);
-        throw std::runtime_error("cannot rename " + temporary.string() + " to " + path + ": " + ec.message());
-    }
-}
+void ModelDocument::save(const std::string& path) const { writeFileAtomic(path, text_); }
 
 void applyOverrides(ModelDocument& document, const std::vector<std::string>& overrides) {
     for (const std::string& o : overrides) {

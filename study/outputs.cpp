@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -11,17 +10,6 @@
 namespace catapult {
 
 namespace fs = std::filesystem;
-
-void writeFileAtomic(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary);
-        if (!f) throw std::runtime_error("cannot write " + tmp);
-        f << text;
-        if (!f.flush()) throw std::runtime_error("cannot write " + tmp);
-    }
-    fs::rename(tmp, path);
-}
 
 std::string csvField(const std::string& s) {
     const bool quote = s.find_first_of(",\"\r\n") != std::string::npos || (!s.empty() && (s.front() == ' ' || s.back() == ' '));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "study/launch.h"
+#include "subsystems/common/atomic_file.h"  // writeFileAtomic, for the study layer's writers
 
 namespace catapult {
 
@@ -17,8 +18,5 @@ std::string summaryJson(const LaunchResult& result);
 /// A CSV field (RFC 4180): quoted when it holds a comma, a quote, a line
 /// break or spaces at its ends.
 std::string csvField(const std::string& s);
-
-/// Write text to path atomically (temporary file, then rename).
-void writeFileAtomic(const std::string& path, const std::string& text);
 
 }  // namespace catapult

@@ -1,3 +1,4 @@
+add_subdirectory(common)
 add_subdirectory(fe)
 
 add_library(subsystems STATIC

@@ -15,4 +15,4 @@ add_library(fe STATIC
   vtk_writer.cpp
 )
 target_include_directories(fe PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fe PUBLIC Eigen3::Eigen)
+target_link_libraries(fe PUBLIC common Eigen3::Eigen)

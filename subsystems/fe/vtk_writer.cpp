@@ -1,10 +1,11 @@
 #include "subsystems/fe/vtk_writer.h"
 
+#include "subsystems/common/atomic_file.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <fstream>
 #include <set>
 #include <stdexcept>
 #include <system_error>
@@ -170,30 +171,6 @@ void checkConnectivity(const std::vector<std::array<int, N>>& cells, std::size_t
                                             std::to_string(points) + ")");
 }
 
-void writeTextAtomic(const fs::path& path, const std::string& text) {
-    fs::path tmp = path;
-    tmp += ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-        if (!f) throw std::runtime_error("cannot write " + tmp.string());
-        f.write(text.data(), std::streamsize(text.size()));
-        f.close();
-        if (!f) {
-            std::error_code ignored;
-            fs::remove(tmp, ignored);
-            throw std::runtime_error("cannot write " + tmp.string());
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, path, ec);
-    if (ec) {
-        std::error_code ignored;
-        fs::remove(tmp, ignored);
-        throw std::runtime_error("cannot rename " + tmp.string() + " to " + path.string() + ": " +
-                                 ec.message());
-    }
-}
-
 bool safeName(const std::string& s) {
     for (char c : s) {
         const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
@@ -304,7 +281,7 @@ std::string vtuText(const VtkGrid& grid, VtkEncoding e) {
 }
 
 void writeVtu(const fs::path& path, const VtkGrid& grid, VtkEncoding encoding) {
-    writeTextAtomic(path, vtuText(grid, encoding));
+    writeFileAtomic(path.string(), vtuText(grid, encoding));
 }
 
 std::string pvdText(const std::vector<PvdEntry>& entries) {
@@ -323,7 +300,7 @@ std::string pvdText(const std::vector<PvdEntry>& entries) {
 }
 
 void writePvd(const fs::path& path, const std::vector<PvdEntry>& entries) {
-    writeTextAtomic(path, pvdText(entries));
+    writeFileAtomic(path.string(), pvdText(entries));
 }
 
 VtkSeries::VtkSeries(fs::path directory, std::string name, VtkEncoding encoding)
@@ -371,7 +348,7 @@ void VtkSeries::writeFrame(double time, const std::vector<VtkPart>& parts) {
         entry.file = name_ + (p.name.empty() ? "" : "_" + p.name) + "_" + frame + ".vtu";
         files.emplace_back(entry, vtuText(*p.grid, encoding_));
     }
-    for (const auto& [entry, text] : files) writeTextAtomic(directory_ / entry.file, text);
+    for (const auto& [entry, text] : files) writeFileAtomic((directory_ / entry.file).string(), text);
     part_index_ = std::move(index);
     for (const auto& [entry, text] : files) entries_.push_back(entry);
     ++frames_;
