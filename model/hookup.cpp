@@ -282,13 +282,12 @@ Hookup solveHookup(const ModelSpec& spec) {
     h.model->system.realize(h.state, Stage::Acceleration);
     // Standing on the rims is not a hook-up the tyre law can describe.
     for (std::size_t g = 0; g < spec.gears.size(); ++g) {
-        const GearReport r = h.model->gears[g]->report(h.state);
-        const AnalyticTyreParams& t = spec.gears[g].tyre;
-        if (r.max_deflection > t.outer_radius - t.rim_radius)
+        const GearForce& gear = *h.model->gears[g];
+        if (const auto rim = gear.tyreOnRim(gear.report(h.state)))
             throw InputError(spec.source, 0, fmt::format(
                 "<gear name=\"{}\"><tyre> attribute 'stiffness': the tyre is pressed down to its rim in the "
                 "tensioned hook-up (deflection {:.4f} m, limit outer_radius - rim_radius = {:.4f} m); allowed: "
-                "a stiffer tyre or a lighter load", spec.gears[g].name, r.max_deflection, t.outer_radius - t.rim_radius));
+                "a stiffer tyre or a lighter load", spec.gears[g].name, rim->deflection, rim->limit));
     }
     h.shuttle_start = h.model->shuttle.getOneQ(h.state, 0);
     return h;

@@ -102,6 +102,16 @@ double GearForce::maxDeflection(const State& s) const {
     return d;
 }
 
+std::optional<TyreOnRim> GearForce::tyreOnRim(const GearReport& r) const {
+    const double limit = tyre_.params().outer_radius - tyre_.params().rim_radius;
+    std::optional<TyreOnRim> deepest;
+    for (int i = 0; i < r.wheels; ++i) {
+        const double d = r.tyres[i].deflection;
+        if (d > limit && (!deepest || d > deepest->deflection)) deepest = TyreOnRim{i, d, limit};
+    }
+    return deepest;
+}
+
 GearReport GearForce::report(const State& s) const {
     GearReport r;
     std::array<Wheel, kMaxWheels> w;

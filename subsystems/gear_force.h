@@ -13,6 +13,7 @@
 /// (a discrete variable, so a restored State reproduces the run) and applies
 /// it to the wheels through the next step (zero-order hold).
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,14 @@ struct GearReport {
 };
 
 /// The held load of one FE tyre on its wheel (deck axes), and what it saw.
+/// A tyre pressed down to its rim: its deflection past the section height
+/// (outer_radius − rim_radius), where the analytic tyre's law ends.
+struct TyreOnRim {
+    int wheel = 0;           ///< 0-based
+    double deflection = 0;   ///< m
+    double limit = 0;        ///< outer_radius − rim_radius, m
+};
+
 struct HeldTyreLoad {
     SimTK::Vec3 force{0};       ///< on the wheel centre, N
     SimTK::Vec3 moment{0};      ///< about the wheel centre, N·m
@@ -68,6 +77,10 @@ public:
     /// Largest tyre deflection (negative: airborne), m; Position stage, cheap
     /// (the lift-off witness).
     double maxDeflection(const SimTK::State& s) const;
+    /// The wheel of report r pressed deepest past its rim, if any (ties:
+    /// the first): one rule for the hook-up (bad input) and the run (a
+    /// failed run).
+    std::optional<TyreOnRim> tyreOnRim(const GearReport& r) const;
     const std::string& name() const { return name_; }
     const OleoStrut& strut() const { return strut_; }
     const AnalyticTyre& tyre() const { return tyre_; }
