@@ -4,6 +4,7 @@
 // stick spring of Eq. 16, the normal on the rounded bow, and energy books
 // closed over drops integrated with velocity-Verlet (notes.md Eq. 3).
 #include "subsystems/fe/deck_contact.h"
+#include "tests/fe/fe_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -15,9 +16,9 @@
 namespace catapult::fe {
 namespace {
 
-using Nodes = std::vector<Eigen::Vector3d>;
-
-constexpr double kPi = 3.14159265358979323846;
+using test_support::expectThrowsWith;
+using test_support::kPi;
+using test_support::Nodes;
 constexpr double kG = 9.81;
 
 // A tread node of 50 g on a penalty sized for a 10 µs FE step:
@@ -353,15 +354,6 @@ TEST(DeckContactEnergy, EnergyBookErrorIsSecondOrderInTheStep) {
                  e4 = worstError(kPenaltyStep / 4.0);
     EXPECT_GT(e1 / e2, 3.0) << e1 << " " << e2;
     EXPECT_GT(e2 / e4, 3.0) << e2 << " " << e4;
-}
-
-void expectThrowsWith(const std::function<void()>& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one naming '" << needle << "'";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
 }
 
 TEST(DeckContactValidation, RejectsInvalidParametersAndSlaveLists) {

@@ -5,6 +5,7 @@
 // pressure work against the gas energy. Expectations come from closed forms
 // computed here, except where a test compares one method with another.
 #include "subsystems/fe/gas_cavity.h"
+#include "tests/fe/fe_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -23,10 +24,10 @@
 namespace catapult::fe {
 namespace {
 
-using Nodes = std::vector<Eigen::Vector3d>;
-using Quads = std::vector<std::array<int, 4>>;
-
-constexpr double kPi = 3.14159265358979323846;
+using test_support::expectThrowsWith;
+using test_support::kPi;
+using test_support::Nodes;
+using test_support::Quads;
 
 struct Surface {
     Nodes x;
@@ -418,15 +419,6 @@ TEST(GasCavityPressure, AgreesWithAStraightforwardEvaluationOfTheEquations) {
     // The rim band's loads nearly cancel around the ring: compare against
     // the scale of the terms summed, not the small resultant.
     EXPECT_LT((st.rim_force - dp * rim_g).norm(), 1e-13 * dp * rim_abs);
-}
-
-void expectThrowsWith(const std::function<void()>& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one naming '" << needle << "'";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-    }
 }
 
 TEST(GasCavityValidation, RejectsOpenReversedAndMisorientedSurfaces) {

@@ -6,6 +6,7 @@
 // against beam theory. Schemes are tested alike where the property holds for
 // both (suite Hex8Scheme, one instance per scheme).
 #include "subsystems/fe/hex8.h"
+#include "tests/fe/fe_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -24,6 +25,9 @@
 namespace catapult::fe {
 namespace {
 
+using test_support::maxNorm;
+using test_support::zeros;
+
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using test_meshes::Nodes;
@@ -33,14 +37,6 @@ using test_meshes::distort;
 using test_meshes::mapped;
 using test_meshes::Mesh;
 using test_meshes::wobble;
-
-Nodes zeros(std::size_t n) { return Nodes(n, Vector3d::Zero()); }
-
-double maxNorm(const Nodes& f) {
-    double m = 0.0;
-    for (const Vector3d& v : f) m = std::max(m, v.norm());
-    return m;
-}
 
 // A general finite homogeneous deformation (stretch, shear, rotation, 5 % volume change).
 Matrix3d generalF() {

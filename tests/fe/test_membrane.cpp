@@ -7,6 +7,7 @@
 // calling the implementation, except where a test checks one method against
 // another (as stated).
 #include "subsystems/fe/membrane.h"
+#include "tests/fe/fe_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -24,10 +25,10 @@
 namespace catapult::fe {
 namespace {
 
-using Nodes = std::vector<Eigen::Vector3d>;
-using Quads = std::vector<std::array<int, 4>>;
-
-constexpr double kPi = 3.14159265358979323846;
+using test_support::expectThrowsWith;
+using test_support::kPi;
+using test_support::Nodes;
+using test_support::Quads;
 
 struct Mesh {
     Nodes X;
@@ -577,15 +578,6 @@ TEST(MembraneValidation, RejectsNodeArraysOfTheWrongSize) {
         } catch (const std::invalid_argument& e) {
             EXPECT_EQ(std::string(e.what()), energy);
         }
-    }
-}
-
-void expectThrowsWith(const std::function<void()>& f, const std::string& needle) {
-    try {
-        f();
-        ADD_FAILURE() << "no exception; expected one naming '" << needle << "'";
-    } catch (const std::invalid_argument& e) {
-        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
     }
 }
 

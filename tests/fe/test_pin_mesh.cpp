@@ -8,6 +8,7 @@
 // are computed here by hand from the trilinear hexahedron and the header's
 // formulas, never from the generator's helpers.
 #include "subsystems/fe/pin_mesh.h"
+#include "tests/fe/fe_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -28,7 +29,7 @@
 namespace catapult::fe {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 PinGeometry withCounts(int core, int ring, int neck, int transition, int shank, bool quarter = true) {
     PinGeometry g;

@@ -9,6 +9,7 @@
 // tests use its API (flowStress, kirchhoffStress) rather than the numbers of
 // its hardening law, so they hold for any isotropic hardening.
 #include "subsystems/fe/plastic_hex8.h"
+#include "tests/fe/fe_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -27,6 +28,10 @@
 namespace catapult::fe {
 namespace {
 
+using test_support::maxNorm;
+using test_support::measured;
+using test_support::zeros;
+
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 using test_meshes::Nodes;
@@ -36,22 +41,6 @@ using test_meshes::distort;
 using test_meshes::mapped;
 using test_meshes::Mesh;
 using test_meshes::wobble;
-
-Nodes zeros(std::size_t n) { return Nodes(n, Vector3d::Zero()); }
-
-// A measured number for RecordProperty (the test XML), 4 significant digits.
-std::string measured(double value) {
-    std::ostringstream os;
-    os.precision(4);
-    os << value;
-    return os.str();
-}
-
-double maxNorm(const Nodes& f) {
-    double m = 0.0;
-    for (const Vector3d& v : f) m = std::max(m, v.norm());
-    return m;
-}
 
 // The hourglass pattern h_α at the nodes of the numbering (ξη, ηζ, ζξ, ξηζ).
 double hourglassSign(int alpha, int a) {

@@ -7,6 +7,7 @@
 // edge checks are computed here from the trilinear hexahedron by hand, never
 // by calling the generator's own helpers.
 #include "subsystems/fe/tyre_mesh.h"
+#include "tests/fe/fe_test_support.h"
 
 #include <gtest/gtest.h>
 
@@ -29,7 +30,7 @@
 namespace catapult::fe {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using test_support::kPi;
 
 // The nose tyre 22×6.6-10 (the struct defaults) and the main tyre
 // 30×11.5-14.5 of parameters.md, with assumed rubber thicknesses.
