@@ -162,6 +162,163 @@ private:
 // The run's summary as its run folder's summary.json has it.
 nlohmann::json summaryOf(const LaunchResult& r) { return nlohmann::json::parse(summaryJson(r)); }
 
+// The solver's evaluations served from launches, each distinct x launched
+// once (the solver asks again for points of its line search and its
+// stencils), and recorded in the history in the order the solver saw them.
+class EvaluationCache {
+public:
+    EvaluationCache(const OptimizationStudy& study, const LaunchEvaluator& evaluator, History& history,
+                    const std::vector<double>& start, const Evaluation& first, bool progress)
+        : study_(study), evaluator_(evaluator), history_(history), show_(progress && isatty(fileno(stderr))) {
+        seen_.emplace(start, first);
+        // The solver's first call is at the start, already run: served from
+        // `seen_`, not a launch, and not a row of the history.
+    }
+
+    // Launches: the start and every distinct point the solver asked for.
+    int recorded() const { return recorded_; }
+
+    NlpEvaluator evaluator() {
+        return [this](const std::vector<double>& x, NlpValues& out) { return evaluate(x, out); };
+    }
+    std::function<void(const NlpRecord&)> recorder() {
+        return [this](const NlpRecord& r) { record(r); };
+    }
+    void endProgress() const {
+        if (show_) std::fprintf(stderr, "\n");
+    }
+
+private:
+    bool evaluate(const std::vector<double>& x, NlpValues& out) {
+        Evaluation e;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            const auto it = seen_.find(x);
+            if (it != seen_.end()) {
+                e = it->second;
+                ++served_[x];
+            }
+        }
+        if (!e.ran && e.message.empty()) {
+            e = evaluator_.evaluate(x);
+            e.run = {};
+            std::lock_guard<std::mutex> lock(mutex_);
+            seen_.emplace(x, e);
+        }
+        if (!e.ok) return false;
+        out.objective = e.objective;
+        out.terms = e.terms;
+        out.term_weights = e.weights;
+        out.constraints.resize(study_.constraints.size());
+        for (std::size_t j = 0; j < study_.constraints.size(); ++j)
+            out.constraints[j] = e.constraints[j] / study_.constraints[j].scale;
+        return true;
+    }
+
+    void record(const NlpRecord& r) {
+        Evaluation e;
+        {
+            std::lock_guard<std::mutex> lock(mutex_);
+            const auto hit = served_.find(r.x);
+            if (hit != served_.end() && hit->second > 0) {
+                --hit->second;
+                return;
+            }
+            e = seen_.at(r.x);
+            ++recorded_;
+        }
+        history_.add(recorded_, r.purpose, r.x, e);
+        if (show_)
+            std::fprintf(stderr, "\revaluation %d (%s): %s   ", recorded_, r.purpose.c_str(),
+                         e.ok ? fmt::format("f = {:.6g}", e.objective).c_str() : "failed");
+    }
+
+    const OptimizationStudy& study_;
+    const LaunchEvaluator& evaluator_;
+    History& history_;
+    const bool show_;
+    std::mutex mutex_;
+    std::map<std::vector<double>, Evaluation> seen_;  // evaluations by x (the solver's record has only f and g)
+    std::map<std::vector<double>, int> served_;
+    int recorded_ = 1;
+};
+
+// The optimum run at the verify fidelity into out/verify (through
+// verify.partial), and its metrics beside the prediction's: result.json's
+// "verify". A run that fails leaves no verify/ and says why.
+nlohmann::json verifyOptimum(const OptimizationStudy& study, const ModelDocument& optimum,
+                             const Evaluation& predicted, const std::string& fidelity, const std::string& out,
+                             OptimizeResult& result) {
+    ModelDocument doc = optimum;
+    doc.set("simulation@fidelity", fidelity);
+    const fs::path dir = fs::path(out) / "verify", partial = fs::path(out) / "verify.partial";
+    fs::remove_all(partial);
+    try {
+        const LaunchResult r = runLaunch(readModel(doc));
+        writeRunFolder(partial.string(), r, doc.text());
+        fs::remove_all(dir);
+        fs::rename(partial, dir);
+        result.verified = true;
+        nlohmann::json verify = {{"fidelity", fidelity}, {"summary", summaryOf(r)}};
+        nlohmann::json compare = nlohmann::json::array();
+        std::string why;
+        std::size_t k = 0;
+        const auto add = [&](const Metric& m, std::optional<double> reduced) {
+            const std::optional<double> full = metricValue(r, m, why);
+            compare.push_back({{"metric", m.describe()}, {"unit", m.unit},
+                               {"predicted", reduced ? nlohmann::json(*reduced) : nlohmann::json(nullptr)},
+                               {"verified", full ? nlohmann::json(*full) : nlohmann::json(nullptr)}});
+        };
+        for (const ObjectiveTerm& t : study.objective)
+            for (const Metric& m : t.metrics) {
+                add(m, predicted.ok ? std::optional<double>(predicted.terms[k]) : std::nullopt);
+                ++k;
+            }
+        for (std::size_t j = 0; j < study.constraints.size(); ++j)
+            add(study.constraints[j].metric, predicted.ok ? std::optional<double>(predicted.constraints[j]) : std::nullopt);
+        verify["metrics"] = compare;
+        return verify;
+    } catch (const std::exception& err) {
+        fs::remove_all(partial);
+        result.verify_error = err.what();
+        return {{"fidelity", fidelity}, {"error", result.verify_error}};
+    }
+}
+
+// result.json's variables: bounds, start and optimum in their units, and the
+// bound the optimum sits on.
+nlohmann::json variablesJson(const OptimizationStudy& study, const std::vector<double>& x) {
+    nlohmann::json vars = nlohmann::json::array();
+    for (std::size_t i = 0; i < study.variables.size(); ++i) {
+        const DesignVariable& v = study.variables[i];
+        const double u = units::parseUnit(v.unit).scale;
+        const double tol = 1e-6 * (v.upper - v.lower);
+        vars.push_back({{"path", v.path}, {"unit", v.unit}, {"lower", v.lower / u}, {"upper", v.upper / u},
+                        {"start", v.start / u}, {"optimum", x[i] / u},
+                        {"at_bound", x[i] <= v.lower + tol ? "lower" : x[i] >= v.upper - tol ? "upper" : ""}});
+    }
+    return vars;
+}
+
+// result.json's constraints: bounds, the optimum's value and whether active.
+nlohmann::json constraintsJson(const OptimizationStudy& study, const Evaluation& predicted) {
+    nlohmann::json cons = nlohmann::json::array();
+    for (std::size_t c = 0; c < study.constraints.size(); ++c) {
+        const OptimizationConstraint& k = study.constraints[c];
+        nlohmann::json row = {{"metric", k.metric.describe()}, {"unit", k.metric.unit},
+                              {"lower", std::isfinite(k.lower) ? nlohmann::json(k.lower) : nlohmann::json(nullptr)},
+                              {"upper", std::isfinite(k.upper) ? nlohmann::json(k.upper) : nlohmann::json(nullptr)}};
+        if (predicted.ok) {
+            const double v = predicted.constraints[c];
+            const double tol = 1e-3 * k.scale;
+            row["value"] = v;
+            row["active"] = (std::isfinite(k.lower) && v <= k.lower + tol) || (std::isfinite(k.upper) && v >= k.upper - tol);
+        }
+        cons.push_back(row);
+    }
+    return cons;
+}
+
 }  // namespace
 
 OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOptions& options) {
@@ -182,115 +339,29 @@ OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOpt
     fs::remove_all(fs::path(options.out) / "verify");
     History history(study, (fs::path(options.out) / "history.csv").string());
     history.add(1, "start", start, first);
-
-    // Evaluations by x, for the history (the solver's record has only f and g).
-    std::mutex mutex;
-    std::map<std::vector<double>, Evaluation> seen;
-    seen.emplace(start, first);
-    // The solver's first call is at the start, already run: served from
-    // `seen`, not a launch, and not a row of the history.
-    std::map<std::vector<double>, int> served;
-    int recorded = 1;
-    const bool show = options.progress && isatty(fileno(stderr));
+    EvaluationCache cache(study, evaluator, history, start, first, options.progress);
 
     std::vector<NlpVariable> variables;
     for (const DesignVariable& v : study.variables) variables.push_back({v.path, v.lower, v.upper, v.start, v.scale});
     std::vector<NlpConstraint> constraints;
     for (const OptimizationConstraint& c : study.constraints)
         constraints.push_back({c.metric.describe(), c.lower / c.scale, c.upper / c.scale});
-
-    const NlpEvaluator evaluate = [&](const std::vector<double>& x, NlpValues& out) {
-        Evaluation e;
-        {
-            std::lock_guard<std::mutex> lock(mutex);
-            const auto it = seen.find(x);
-            if (it != seen.end()) {
-                e = it->second;
-                ++served[x];
-            }
-        }
-        if (!e.ran && e.message.empty()) {
-            e = evaluator.evaluate(x);
-            e.run = {};
-            std::lock_guard<std::mutex> lock(mutex);
-            seen.emplace(x, e);
-        }
-        if (!e.ok) return false;
-        out.objective = e.objective;
-        out.terms = e.terms;
-        out.term_weights = e.weights;
-        out.constraints.resize(study.constraints.size());
-        for (std::size_t j = 0; j < study.constraints.size(); ++j) out.constraints[j] = e.constraints[j] / study.constraints[j].scale;
-        return true;
-    };
-    const auto on_evaluation = [&](const NlpRecord& r) {
-        Evaluation e;
-        {
-            std::lock_guard<std::mutex> lock(mutex);
-            const auto hit = served.find(r.x);
-            if (hit != served.end() && hit->second > 0) {
-                --hit->second;
-                return;
-            }
-            e = seen.at(r.x);
-            ++recorded;
-        }
-        history.add(recorded, r.purpose, r.x, e);
-        if (show)
-            std::fprintf(stderr, "\revaluation %d (%s): %s   ", recorded, r.purpose.c_str(),
-                         e.ok ? fmt::format("f = {:.6g}", e.objective).c_str() : "failed");
-    };
-
     NlpSettings settings = study.settings;
     settings.jobs = std::max(1, options.jobs);
     OptimizeResult out;
-    out.nlp = solveNlp(variables, constraints, evaluate, settings, on_evaluation);
-    if (show) std::fprintf(stderr, "\n");
-    out.nlp.evaluations = recorded;  // launches: the start and every distinct point the solver asked for
+    out.nlp = solveNlp(variables, constraints, cache.evaluator(), settings, cache.recorder());
+    cache.endProgress();
+    out.nlp.evaluations = cache.recorded();
 
     // The optimum: its model, its run at the study's fidelity (the prediction)
     // and at the verify fidelity.
     const std::vector<double>& x = out.nlp.x.empty() ? start : out.nlp.x;
     ModelDocument optimum = evaluator.documentAt(x);
     const Evaluation predicted = evaluator.evaluate(x);
-
-    nlohmann::json verify = nullptr;
     const std::string verify_fidelity = options.verify.empty() ? study.verify : options.verify;
-    if (verify_fidelity != "none") {
-        ModelDocument doc = optimum;
-        doc.set("simulation@fidelity", verify_fidelity);
-        const fs::path dir = fs::path(options.out) / "verify", partial = fs::path(options.out) / "verify.partial";
-        fs::remove_all(partial);
-        try {
-            const LaunchResult r = runLaunch(readModel(doc));
-            writeRunFolder(partial.string(), r, doc.text());
-            fs::remove_all(dir);
-            fs::rename(partial, dir);
-            out.verified = true;
-            verify = {{"fidelity", verify_fidelity}, {"summary", summaryOf(r)}};
-            nlohmann::json compare = nlohmann::json::array();
-            std::string why;
-            std::size_t k = 0;
-            const auto add = [&](const Metric& m, std::optional<double> reduced) {
-                const std::optional<double> full = metricValue(r, m, why);
-                compare.push_back({{"metric", m.describe()}, {"unit", m.unit},
-                                   {"predicted", reduced ? nlohmann::json(*reduced) : nlohmann::json(nullptr)},
-                                   {"verified", full ? nlohmann::json(*full) : nlohmann::json(nullptr)}});
-            };
-            for (const ObjectiveTerm& t : study.objective)
-                for (const Metric& m : t.metrics) {
-                    add(m, predicted.ok ? std::optional<double>(predicted.terms[k]) : std::nullopt);
-                    ++k;
-                }
-            for (std::size_t j = 0; j < study.constraints.size(); ++j)
-                add(study.constraints[j].metric, predicted.ok ? std::optional<double>(predicted.constraints[j]) : std::nullopt);
-            verify["metrics"] = compare;
-        } catch (const std::exception& err) {
-            fs::remove_all(partial);
-            out.verify_error = err.what();
-            verify = {{"fidelity", verify_fidelity}, {"error", out.verify_error}};
-        }
-    }
+    const nlohmann::json verify = verify_fidelity == "none"
+                                      ? nlohmann::json(nullptr)
+                                      : verifyOptimum(study, optimum, predicted, verify_fidelity, options.out, out);
 
     nlohmann::json j;
     j["study"] = study.file;
@@ -298,32 +369,9 @@ OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOpt
     j["status_code"] = out.nlp.status;
     j["status_message"] = out.nlp.status_message;
     j["success"] = out.nlp.success;
-    nlohmann::json vars = nlohmann::json::array();
-    for (std::size_t i = 0; i < n; ++i) {
-        const DesignVariable& v = study.variables[i];
-        const double u = units::parseUnit(v.unit).scale;
-        const double tol = 1e-6 * (v.upper - v.lower);
-        vars.push_back({{"path", v.path}, {"unit", v.unit}, {"lower", v.lower / u}, {"upper", v.upper / u},
-                        {"start", v.start / u}, {"optimum", x[i] / u},
-                        {"at_bound", x[i] <= v.lower + tol ? "lower" : x[i] >= v.upper - tol ? "upper" : ""}});
-    }
-    j["variables"] = vars;
+    j["variables"] = variablesJson(study, x);
     j["objective"] = predicted.ok ? nlohmann::json(predicted.objective) : nlohmann::json(nullptr);
-    nlohmann::json cons = nlohmann::json::array();
-    for (std::size_t c = 0; c < study.constraints.size(); ++c) {
-        const OptimizationConstraint& k = study.constraints[c];
-        nlohmann::json row = {{"metric", k.metric.describe()}, {"unit", k.metric.unit},
-                              {"lower", std::isfinite(k.lower) ? nlohmann::json(k.lower) : nlohmann::json(nullptr)},
-                              {"upper", std::isfinite(k.upper) ? nlohmann::json(k.upper) : nlohmann::json(nullptr)}};
-        if (predicted.ok) {
-            const double v = predicted.constraints[c];
-            const double tol = 1e-3 * k.scale;
-            row["value"] = v;
-            row["active"] = (std::isfinite(k.lower) && v <= k.lower + tol) || (std::isfinite(k.upper) && v >= k.upper - tol);
-        }
-        cons.push_back(row);
-    }
-    j["constraints"] = cons;
+    j["constraints"] = constraintsJson(study, predicted);
     j["evaluations"] = out.nlp.evaluations;
     j["iterations"] = out.nlp.iterations;
     j["jobs"] = settings.jobs;
