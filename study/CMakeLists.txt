@@ -1,9 +1,18 @@
 add_library(study STATIC
+  cosim/coupling.cpp
+  cosim/fe_pin_link.cpp
+  cosim/fe_tyre_set.cpp
+  cosim/worker_pool.cpp
+  energy_books.cpp
   fd_nlp.cpp
   launch.cpp
+  launch_events.cpp
+  launch_setup.cpp
+  launch_summary.cpp
   optimization_file.cpp
   optimize.cpp
   outputs.cpp
+  recorder.cpp
   run_metrics.cpp
   stepper.cpp
   study_file.cpp

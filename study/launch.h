@@ -5,18 +5,13 @@
 #include <functional>
 #include <map>
 #include <optional>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "model/spec.h"
+#include "study/run_error.h"
 
 namespace catapult {
-
-/// A run that went wrong (divergence, NaN, violated constraint): exit 1.
-struct RunError : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
 
 struct TimeSeries {
     std::vector<std::string> columns;           ///< names with units, e.g. "t_s"

@@ -21,6 +21,7 @@ catapult_test_suite(unit_tests unit
   test_aerodynamics.cpp
   test_analytic_tyre.cpp
   test_atomic_file.cpp
+  test_cosim.cpp
   test_editor.cpp
   test_fd_nlp.cpp
   test_linear_motor.cpp

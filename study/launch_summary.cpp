@@ -1,0 +1,112 @@
+#include "study/launch_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace catapult {
+
+namespace {
+
+void addEvents(Summary& S, const EventLog& log) {
+    S["release_time_s"] = log.release;
+    S["stroke_end_time_s"] = log.stroke_end;
+    S["separation_time_s"] = log.separation;
+    S["liftoff_time_s"] = log.liftoff;
+    S["nlg_liftoff_time_s"] = log.gear_liftoff[0];
+    S["end_speed_mps"] = log.separation ? std::optional<double>(log.end_speed) : std::nullopt;
+    S["stroke_length_m"] = log.separation ? std::optional<double>(log.stroke_length) : std::nullopt;
+    S["tail_strike_time_s"] = log.tail_strike;
+}
+
+void addPeaks(Summary& S, const Peaks& peaks, bool tail_bumper) {
+    S["max_nlg_force_N"] = peaks.nlg_force;
+    S["max_mlg_force_N"] = peaks.mlg_force;
+    S["max_nlg_stroke_m"] = peaks.nlg_stroke;
+    S["max_mlg_stroke_m"] = peaks.mlg_stroke;
+    S["release_load_N"] = peaks.holdback_force;
+    S["min_tail_clearance_m"] = tail_bumper ? std::optional<double>(peaks.tail_clearance) : std::nullopt;
+    S["max_tail_bumper_force_N"] = tail_bumper ? std::optional<double>(peaks.tail_force) : std::nullopt;
+}
+
+// The attitude's keys and the series' first and last rows.
+void addSeries(Summary& S, const TimeSeries& ser, const EventLog& log) {
+    const auto t = ser.column("t_s");
+    const auto p = ser.column("pitch_deg");
+    double mn = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (t[i] <= 1.0 + 1e-12) mn = std::min(mn, p[i]);
+    S["min_pitch_deg_first_1s"] = mn;
+    S["pitch_deg_end"] = p.back();
+    S["max_pitch_rate_dps_after_stroke_end"] = std::nullopt;
+    if (log.stroke_end) {
+        const auto q = ser.column("pitch_rate_dps");
+        double mx = -std::numeric_limits<double>::infinity();
+        for (std::size_t i = 0; i < t.size(); ++i)
+            if (t[i] >= *log.stroke_end) mx = std::max(mx, q[i]);
+        if (std::isfinite(mx)) S["max_pitch_rate_dps_after_stroke_end"] = mx;
+    }
+    S["hookup_holdback_force_N"] = ser.rows.front()[ser.index("holdback_force_N")];
+    S["hookup_nlg_stroke_m"] = ser.rows.front()[ser.index("nlg_stroke_m")];
+    S["climb_speed_end_mps"] = ser.rows.back()[ser.index("vz_mps")];
+    S["height_end_m"] = ser.rows.back()[ser.index("h_m")];
+}
+
+void addEnergy(Summary& S, const EnergyBooks& eb, double balance0) {
+    S["work_catapult_J"] = eb.w_motor;
+    S["work_thrust_J"] = eb.w_thrust;
+    S["work_aero_J"] = eb.w_aero;
+    S["dissipated_J"] = eb.dissipated;
+    S["energy_residual"] = std::abs(eb.balance() - balance0) / std::max(eb.w_motor, 1.0);
+}
+
+void addFe(Summary& S, const cosim::FeTyreSet& tyres, const cosim::FePinLink& link, const EnergyBooks& eb) {
+    S["fe_energy_J"] = eb.fe;
+    S["fe_step_s"] = tyres.step();
+    const fe::FePin& pin = link.pin();
+    const fe::FePinEnergies pe = pin.energies();
+    S["pin_elements"] = pin.block().elementCount();
+    S["pin_step_s"] = pin.step();
+    S["pin_unscaled_step_s"] = pin.unscaledStep();
+    S["pin_mass_kg"] = pin.physicalMass();
+    S["pin_added_mass_kg"] = pin.addedMassTensioning();
+    S["pin_added_mass_necking_kg"] = pin.addedMass();
+    S["pin_necking_time_s"] = pin.neckingTime() >= 0 ? std::optional<double>(pin.neckingTime()) : std::nullopt;
+    S["pin_separation_time_s"] = pin.separated() ? std::optional<double>(pin.status().separation_time) : std::nullopt;
+    S["pin_failed_elements"] = pin.status().failed_elements;
+    S["pin_energy_residual"] = std::abs(pe.residual()) / std::max(pe.work_in, 1.0);
+}
+
+}  // namespace
+
+Summary summarise(const FinishedLaunch& r) {
+    Summary S;
+    const LaunchModel& m = r.model;
+    addEvents(S, r.log);
+    addPeaks(S, r.recorder.peaks(), m.tail_bumper != nullptr);
+    addSeries(S, r.recorder.series(), r.log);
+    addEnergy(S, r.books, r.balance0);
+    if (r.tyres && r.pin) addFe(S, *r.tyres, *r.pin, r.books);
+    S["release_element_fracture_load_N"] = r.pin ? r.pin->fractureForce() : m.holdback->element().fractureForce();
+    S["hold_force_N"] = m.catapult->profile().hold_force;
+    S["tow_height_m"] = r.hook.tow_height;
+    S["hookup_iterations"] = r.hook.iterations;
+    S["simulated_time_s"] = r.simulated_time;
+    S["steps"] = r.steps;
+    S["realizations"] = r.realizations;
+    return S;
+}
+
+void addWallTimes(Summary& S, const WallTimes& w, bool full) {
+    S["hookup_wall_time_s"] = w.hookup;
+    if (full) {
+        S["fe_calibration_wall_time_s"] = w.fe_calibration;
+        S["fe_setup_wall_time_s"] = w.fe_setup;
+        S["fe_wall_time_s"] = w.fe;
+        S["pin_setup_wall_time_s"] = w.pin_setup;
+        S["pin_wall_time_s"] = w.pin;
+    }
+    S["wall_time_s"] = w.total;
+}
+
+}  // namespace catapult

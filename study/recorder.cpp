@@ -1,0 +1,131 @@
+#include "study/recorder.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace catapult {
+
+using namespace SimTK;
+
+namespace {
+
+const double kDeg = 180.0 / SimTK::Pi;
+
+const std::vector<std::string> kColumns = {
+    "t_s", "x_m", "h_m", "vx_mps", "vz_mps", "ax_mps2", "pitch_deg", "pitch_rate_dps",
+    "nlg_force_N", "mlg_force_N", "nlg_stroke_m", "mlg_stroke_m", "holdback_force_N",
+    "launch_bar_force_N", "catapult_force_N", "airspeed_mps", "alpha_deg",
+    // beyond the contract
+    "az_mps2", "mlg_left_force_N", "mlg_right_force_N", "mlg_left_stroke_m", "mlg_right_stroke_m",
+    "nlg_strut_force_N", "nlg_tyre_deflection_m", "mlg_tyre_deflection_m", "launch_bar_angle_deg",
+    "holdback_strain", "shuttle_x_m", "shuttle_v_mps", "brake_force_N", "motor_voltage_V",
+    "motor_current_A", "lift_N", "drag_N", "thrust_N", "energy_balance_J"};
+
+// The component a mobilized body belongs to, for messages.
+std::string componentName(const LaunchModel& m, MobilizedBodyIndex i) {
+    if (i == m.fuselage.getMobilizedBodyIndex()) return "fuselage";
+    if (i == m.shuttle.getMobilizedBodyIndex()) return "shuttle";
+    if (i == m.launch_bar.getMobilizedBodyIndex()) return "launch bar";
+    if (i == m.bar_tip.getMobilizedBodyIndex()) return "launch bar tip";
+    for (std::size_t g = 0; g < m.pistons.size(); ++g) {
+        if (i == m.pistons[g].getMobilizedBodyIndex()) return "gear " + m.spec.gears[g].name + " strut";
+        for (const auto& w : m.wheels[g])
+            if (i == w.getMobilizedBodyIndex()) return "gear " + m.spec.gears[g].name + " wheel";
+    }
+    return fmt::format("body {}", int(i));
+}
+
+// The first component with a non-finite coordinate, speed or force state, if any.
+std::string nonFinite(const LaunchModel& m, const State& s) {
+    for (MobilizedBodyIndex i(1); i < m.matter.getNumBodies(); ++i) {
+        const MobilizedBody& b = m.matter.getMobilizedBody(i);
+        for (int k = 0; k < b.getNumQ(s); ++k)
+            if (!std::isfinite(b.getOneQ(s, k))) return componentName(m, i);
+        for (int k = 0; k < b.getNumU(s); ++k)
+            if (!std::isfinite(b.getOneU(s, k))) return componentName(m, i);
+    }
+    for (int k = 0; k < s.getNZ(); ++k)
+        if (!std::isfinite(s.getZ()[k])) return fmt::format("force element state {}", k);
+    return {};
+}
+
+}  // namespace
+
+void Peaks::add(const Snapshot& r) {
+    tail_clearance = std::min(tail_clearance, r.tail.clearance);
+    tail_force = std::max(tail_force, r.tail.contact.normal);
+    const GearReport &n = r.gears[0], &l = r.gears[1], &rr = r.gears[2];
+    nlg_force = std::max(nlg_force, n.normal);
+    mlg_force = std::max(mlg_force, l.normal + rr.normal);
+    nlg_stroke = std::max(nlg_stroke, n.stroke);
+    mlg_stroke = std::max(mlg_stroke, 0.5 * (l.stroke + rr.stroke));
+    holdback_force = std::max(holdback_force, r.holdback.element.force);
+}
+
+Recorder::Recorder(const LaunchModel& m, const EnergyAudit& audit, double x0, double shuttle_start,
+                   std::size_t rows)
+    : m_(m), audit_(audit), x0_(x0), shuttle_start_(shuttle_start) {
+    series_.columns = kColumns;
+    if (m.tail_bumper) {
+        series_.columns.push_back("tail_clearance_m");
+        series_.columns.push_back("tail_bumper_force_N");
+    }
+    series_.rows.reserve(rows);
+}
+
+void Recorder::checkTyres(const Snapshot& r, double t) const {
+    for (std::size_t g = 0; g < r.gears.size(); ++g) {
+        if (const auto rim = m_.gears[g]->tyreOnRim(r.gears[g]))
+            throw RunError(fmt::format("gear {} tyre {}: pressed down to its rim (deflection {:.4f} m, "
+                                       "limit outer_radius - rim_radius = {:.4f} m) at t = {:.4f} s",
+                                       m_.spec.gears[g].name, rim->wheel + 1, rim->deflection, rim->limit, t));
+    }
+}
+
+void Recorder::record(const State& st) {
+    m_.system.realize(st, Stage::Acceleration);
+    const Transform& X = m_.fuselage.getBodyTransform(st);
+    const Vec3 v = m_.fuselage.getBodyOriginVelocity(st);
+    const Vec3 a = m_.fuselage.getBodyOriginAcceleration(st);
+    const Vec3 w = m_.fuselage.getBodyAngularVelocity(st);
+    const Snapshot snap = snapshot(m_, st);
+    checkTyres(snap, st.getTime());
+    const GearReport &n = snap.gears[0], &l = snap.gears[1], &r = snap.gears[2];
+    const HoldbackReport& h = snap.holdback;
+    const CatapultReport& c = snap.catapult;
+    const AirframeReport& af = snap.airframe;
+    peaks_.add(snap);
+    const double e_bal = audit_.drift(st, snap);
+    series_.rows.push_back({
+        st.getTime(), X.p()[0] - x0_, X.p()[2], v[0], v[2], a[0], pitchAngle(X.R()) * kDeg,
+        -dot(w, Vec3(X.R().y())) * kDeg, n.normal, l.normal + r.normal, n.stroke,
+        0.5 * (l.stroke + r.stroke), h.element.force, m_.launchBarForce(st), c.motor.force,
+        af.aero.airspeed, af.aero.alpha * kDeg, a[2], l.normal, r.normal, l.stroke, r.stroke,
+        n.strut.total(), std::max(0.0, n.max_deflection), std::max(0.0, 0.5 * (l.max_deflection + r.max_deflection)),
+        m_.launchBarAngle(st) * kDeg, h.element.strain, c.travel - shuttle_start_, c.speed,
+        c.brake, c.motor.voltage, c.motor.current, af.aero.lift, af.aero.drag, af.thrust.thrust, e_bal});
+    if (m_.tail_bumper) {
+        series_.rows.back().push_back(snap.tail.clearance);
+        series_.rows.back().push_back(snap.tail.contact.normal);
+    }
+}
+
+void Recorder::step(const State& st) {
+    const Snapshot snap = snapshot(m_, st);
+    checkTyres(snap, st.getTime());
+    peaks_.add(snap);
+}
+
+void Recorder::check(const State& st) const {
+    const std::string bad = nonFinite(m_, st);
+    if (!bad.empty())
+        throw RunError(fmt::format("{}: the state became NaN at t = {:.4f} s (divergence)", bad, st.getTime()));
+    m_.system.realize(st, Stage::Velocity);
+    const double h = m_.fuselage.getBodyOriginLocation(st)[2];
+    if (std::abs(h) > 1e3 || m_.fuselage.getBodyOriginVelocity(st).norm() > 1e3)
+        throw RunError(fmt::format("fuselage: diverged (height {:.3g} m) at t = {:.4f} s", h, st.getTime()));
+}
+
+}  // namespace catapult
