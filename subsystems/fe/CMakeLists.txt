@@ -9,6 +9,7 @@ add_library(fe STATIC
   hex8.cpp
   membrane.cpp
   pin_mesh.cpp
+  rim_contact.cpp
   plastic_hex8.cpp
   mooney_rivlin.cpp
   tyre_mesh.cpp
