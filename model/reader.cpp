@@ -11,6 +11,7 @@
 #include "model/fe_pin.h"
 #include "model/reader.h"
 #include "model/schema.h"
+#include "subsystems/fe/tyre_mesh.h"
 #include "model/units.h"
 
 namespace catapult {
@@ -179,7 +180,8 @@ const XMLElement* child(const XMLElement* parent, const char* name) {
 struct Places {
     const XMLElement* root = nullptr;
     const XMLElement* aircraft = nullptr;
-    std::vector<const XMLElement*> gears, oleos, tyres;  // in ModelSpec::gears order
+    // In ModelSpec::gears order; a missing <fe> or <bead_rubber> is named by its parent.
+    std::vector<const XMLElement*> gears, oleos, tyres, fes, bead_rubbers;
     const XMLElement* release = nullptr;
     const XMLElement* fe_pin = nullptr;  // <fe_pin>, else the release element
     const XMLElement* catapult = nullptr;
@@ -391,6 +393,7 @@ private:
                 gear.fe_tyre = read<FeTyreSpec>(fe);
                 gear.fe_tyre.rubber = read<fe::MooneyRivlinParams>(child(fe, "rubber"));
                 gear.fe_tyre.fabric = read<fe::MembraneMaterial>(child(fe, "fabric"));
+                gear.fe_tyre.bead_rubber = read<BeadRubberSpec>(child(fe, "bead_rubber"));
             }
             // The FE mesh keeps the written outer radius; a calibrated curve's
             // rows count from its own (inflated) radius, the analytic tyre's.
@@ -400,7 +403,56 @@ private:
             at_.gears.push_back(g);
             at_.oleos.push_back(oleo ? oleo : g);
             at_.tyres.push_back(tyre ? tyre : g);
+            const XMLElement* fe = tyre ? child(tyre, "fe") : nullptr;
+            at_.fes.push_back(fe ? fe : at_.tyres.back());
+            const XMLElement* bead = fe ? child(fe, "bead_rubber") : nullptr;
+            at_.bead_rubbers.push_back(bead ? bead : at_.fes.back());
         }
+    }
+
+    // The rim's flanges must fit inside the tyre's section: their round top
+    // above the seat, below the tread's inside; both flanges within the
+    // section width.
+    void checkRimFlanges(const ModelSpec& m, std::size_t i) const {
+        const GearSpec& g = m.gears[i];
+        const FeTyreSpec& f = g.fe_tyre;
+        if (f.flange_height <= 0) return;
+        auto mm = [](double v) { return units::format(v, "mm"); };
+        if (!(f.flange_height > 0.5 * f.flange_thickness))
+            fail(at_.fes[i], "flange_height",
+                 "flange_height " + mm(f.flange_height) + " is not above half the flange_thickness (" +
+                     mm(0.5 * f.flange_thickness) + ", the flange's rounded top); allowed: 0 (no rim contact) or more");
+        const double section = f.mesh_outer_radius - g.tyre.rim_radius;
+        if (!(f.flange_height < section - f.tread_thickness))
+            fail(at_.fes[i], "flange_height",
+                 "flange_height " + mm(f.flange_height) + " is not below the tread's inside (section height " +
+                     mm(section) + " less tread_thickness " + mm(f.tread_thickness) +
+                     "): the flanges would stand higher than the tyre's section");
+        const double b = f.rim_width > 0 ? f.rim_width : fe::kDefaultRimWidthRatio * g.tyre.section_width;
+        if (!(b + 2 * f.flange_thickness < g.tyre.section_width))
+            fail(at_.fes[i], "flange_thickness",
+                 "rim_width " + mm(b) + " plus two flanges of " + mm(f.flange_thickness) + " is not < section_width " +
+                     mm(g.tyre.section_width) + ": the rim contour does not fit inside the tyre");
+    }
+
+    // The bead region within the lower half of the section, and its rubber
+    // at least as stiff as the tread's (it holds the sidewall's root).
+    void checkBeadRegion(const ModelSpec& m, std::size_t i) const {
+        const GearSpec& g = m.gears[i];
+        const FeTyreSpec& f = g.fe_tyre;
+        if (f.bead_height <= 0) return;
+        const double section = f.mesh_outer_radius - g.tyre.rim_radius;
+        if (!(f.bead_height < 0.5 * section))
+            fail(at_.fes[i], "bead_height",
+                 "bead_height " + units::format(f.bead_height, "mm") + " is not below half the section height (" +
+                     units::format(0.5 * section, "mm") + "): the bead region is the sidewall's root, not the sidewall");
+        const double G_bead = 2 * (f.bead_rubber.A + f.bead_rubber.B), G = 2 * (f.rubber.A + f.rubber.B);
+        if (!(G_bead >= G))
+            fail(at_.bead_rubbers[i], "A",
+                 "A " + units::format(f.bead_rubber.A, "MPa") + " and B " + units::format(f.bead_rubber.B, "MPa") +
+                     " give a shear modulus 2(A + B) = " + units::format(G_bead, "MPa") +
+                     " weaker than the tread <rubber>'s " + units::format(G, "MPa") +
+                     "; allowed: a bead region at least as stiff as the tread");
     }
 
     void readHoldback(const XMLElement* e, HoldbackSpec& h) {
@@ -533,6 +585,8 @@ private:
                          "the strut would lock; allowed: " + (two ? "V0 + V0_high" : "V0") + " > " + units::format(swept, "L") +
                          " (or a shorter stroke or smaller piston_area)");
             }
+            checkRimFlanges(m, i);
+            checkBeadRegion(m, i);
             const fe::MooneyRivlinParams& rub = g.fe_tyre.rubber;
             if (!(rub.A + rub.B > 0)) {
                 fail(at_.gears[i], nullptr,

@@ -516,7 +516,10 @@ const Binding<FeTyreSpec>& binding<FeTyreSpec>() {
             .real("stiffening", &P::stiffening, "", ge(1), le(100), "nonlinear penalty parameter epsilon of Eq. 11 (1: linear)")
             .real("contact_thickness", &P::contact_thickness, "mm", gt(0), le(100), "contact thickness H_cont of Eq. 11")
             .real("contact_damping", &P::contact_damping, "", ge(0), le(1), "contact damping ratio xi of Eq. 12")
-            .children({"rubber", "fabric"})
+            .real("flange_height", &P::flange_height, "mm", ge(0), le(500), "rim flange height above the bead seat; the tyre's surfaces then bear on the rim's seat and flanges (0: only the beads hold the tyre)")
+            .real("flange_thickness", &P::flange_thickness, "mm", gt(0), le(100), "rim flange axial thickness, its top fully rounded")
+            .real("bead_height", &P::bead_height, "mm", ge(0), le(500), "the bead region (bead bundle, apex, chafer) above the bead seat: the rubber elements within it are of <bead_rubber> (0: none)")
+            .children({"rubber", "fabric", "bead_rubber"})
             .build();
     return b;
 }
@@ -530,6 +533,20 @@ const Binding<fe::MooneyRivlinParams>& binding<fe::MooneyRivlinParams>() {
             .real("B", &P::B, "MPa", ge(-100), le(100), "Mooney-Rivlin B (C01)")
             .real("nu", &P::nu, "", ge(0), le(0.4999), "Poisson's ratio at small strain")
             .real("density", &P::density, "kg/m^3", gt(0), le(5000), "rubber density")
+            .build();
+    return b;
+}
+
+template <>
+const Binding<BeadRubberSpec>& binding<BeadRubberSpec>() {
+    using P = BeadRubberSpec;
+    using M = fe::MooneyRivlinParams;
+    static const Binding<P> b =
+        Builder<P>("bead_rubber", "the FE tyre's bead region (bead bundle, apex filler, chafer) homogenised, compressible Mooney-Rivlin as <rubber>; at least as stiff as the tread rubber")
+            .real("A", static_cast<double P::*>(&M::A), "MPa", ge(-1000), le(1000), "Mooney-Rivlin A (C10)")
+            .real("B", static_cast<double P::*>(&M::B), "MPa", ge(-1000), le(1000), "Mooney-Rivlin B (C01)")
+            .real("nu", static_cast<double P::*>(&M::nu), "", ge(0), le(0.4999), "Poisson's ratio at small strain")
+            .real("density", static_cast<double P::*>(&M::density), "kg/m^3", gt(0), le(10000), "density (rubber and the bundle's steel)")
             .build();
     return b;
 }
@@ -761,7 +778,8 @@ const std::vector<const Element*>& elements() {
         &binding<GearSpec>().element,
         &binding<OleoStrutParams>().element,  &binding<AnalyticTyreParams>().element,
         &binding<TyreLoadPoint>().element,    &binding<FeTyreSpec>().element,
-        &binding<fe::MooneyRivlinParams>().element, &binding<fe::MembraneMaterial>().element,
+        &binding<fe::MooneyRivlinParams>().element, &binding<BeadRubberSpec>().element,
+        &binding<fe::MembraneMaterial>().element,
         &binding<LaunchBarSpec>().element,    &binding<HoldbackSpec>().element,
         &binding<ReleaseElementParams>().element, &binding<ReleasePullPoint>().element,
         &binding<ReleaseFracturePoint>().element, &binding<FePinSpec>().element,

@@ -148,6 +148,7 @@ template <> const Binding<TyreLoadPoint>& binding<TyreLoadPoint>();
 template <> const Binding<TailBumperParams>& binding<TailBumperParams>();
 template <> const Binding<FeTyreSpec>& binding<FeTyreSpec>();
 template <> const Binding<fe::MooneyRivlinParams>& binding<fe::MooneyRivlinParams>();
+template <> const Binding<BeadRubberSpec>& binding<BeadRubberSpec>();
 template <> const Binding<fe::MembraneMaterial>& binding<fe::MembraneMaterial>();
 template <> const Binding<EngineParams>& binding<EngineParams>();
 template <> const Binding<GearSpec>& binding<GearSpec>();

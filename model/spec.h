@@ -24,6 +24,20 @@ struct AircraftSpec {
     TailBumperParams tail_bumper;     ///< present only if the model has <tail_bumper>
 };
 
+/// The rubber of an FE tyre's bead region: the bead bundle, the apex filler
+/// and the chafer over them, homogenised into one compressible Mooney–Rivlin
+/// (<bead_rubber>, as <rubber>). Defaults (A): 20 times the tread rubber's
+/// moduli (a shear modulus of 40 MPa: apex compounds are 10 to 15 times
+/// stiffer than tread compounds, and the steel bead bundle stiffer still),
+/// 2000 kg/m^3 (rubber with the bundle's steel).
+struct BeadRubberSpec : fe::MooneyRivlinParams {
+    BeadRubberSpec() {
+        A = 16e6;
+        B = 4e6;
+        density = 2000;
+    }
+};
+
 /// The finite-element tyre of a gear's wheels (full fidelity): mesh density
 /// and thicknesses, the rubber (Eq. 23), the fabric layer and the tread's
 /// contact with the deck (Eqs. 6–17). The outer and rim radii, the section
@@ -44,6 +58,10 @@ struct FeTyreSpec {
     double stiffening = 1.0;           ///< ε of Eq. 11 (1: linear penalty)
     double contact_thickness = 5e-3;   ///< H_cont of Eq. 11, m
     double contact_damping = 0.1;      ///< ξ of Eq. 12, fraction of critical
+    double flange_height = 0.0;        ///< the rim flanges above the seat, m (0: no rim contact)
+    double flange_thickness = 0.010;   ///< the flanges' axial thickness, m
+    double bead_height = 0.0;          ///< the bead region's extent above the seat, m (0: none)
+    BeadRubberSpec bead_rubber;        ///< its rubber
 };
 
 struct GearSpec {

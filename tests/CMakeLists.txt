@@ -48,6 +48,7 @@ catapult_test_suite(fe_unit_tests unit
 catapult_test_suite(fe_verification_tests verification
   fe/test_fe_pin.cpp
   fe/test_fe_tyre.cpp
+  fe/test_tyre_deep_press.cpp
   fe/test_tyre_relation.cpp
   test_pin_calibration.cpp
 )

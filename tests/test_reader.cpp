@@ -563,3 +563,65 @@ TEST(ReadModelErrors, BadBreakingPin) {
 
 }  // namespace
 }  // namespace catapult
+
+namespace catapult {
+namespace {
+
+using test_models::defaultText;
+using test_models::expectInputError;
+using test_models::lineOf;
+using test_models::replaced;
+
+// The nose tyre's <fe> with extra attributes (and children) written in.
+std::string noseFe(const std::string& attributes, const std::string& children = "") {
+    const std::string fe = "<fe tread_thickness=\"15 mm\"";
+    std::string text = replaced(defaultText(), fe, "<fe " + attributes + " tread_thickness=\"15 mm\"");
+    if (!children.empty())
+        text = replaced(text, "<fabric E=\"1.5 GPa\"", children + "\n        <fabric E=\"1.5 GPa\"");
+    return text;
+}
+
+TEST(ReadModelErrors, RimFlangesMustFitInsideTheTyre) {
+    // Higher than the section less the tread (152 - 15 mm).
+    std::string t = noseFe("flange_height=\"140 mm\"");
+    expectInputError(t, lineOf(t, "flange_height=\"140 mm\""),
+                     {"<gear name=\"nose\"><tyre><fe> flange_height 140 mm", "not below the tread's inside",
+                      "higher than the tyre's section"});
+    // Its rounded top is half its thickness.
+    t = noseFe("flange_height=\"4 mm\" flange_thickness=\"10 mm\"");
+    expectInputError(t, lineOf(t, "flange_height=\"4 mm\""),
+                     {"<fe> flange_height 4 mm", "not above half the flange_thickness"});
+    // Two flanges of 30 mm beside a 117.6 mm rim are wider than the 168 mm section.
+    t = noseFe("flange_height=\"20 mm\" flange_thickness=\"30 mm\"");
+    expectInputError(t, lineOf(t, "flange_thickness=\"30 mm\""),
+                     {"<fe> rim_width 117.6 mm plus two flanges of 30 mm", "the rim contour does not fit inside the tyre"});
+}
+
+TEST(ReadModelErrors, ABeadRegionWeakerThanTheTreadOrTooHigh) {
+    std::string t = noseFe("bead_height=\"30 mm\"", "<bead_rubber A=\"0.5 MPa\" B=\"0.1 MPa\"/>");
+    expectInputError(t, lineOf(t, "<bead_rubber"),
+                     {"<fe><bead_rubber> A 0.5 MPa and B 0.1 MPa", "weaker than the tread <rubber>'s"});
+    t = noseFe("bead_height=\"80 mm\"");
+    expectInputError(t, lineOf(t, "bead_height=\"80 mm\""),
+                     {"<fe> bead_height 80 mm", "not below half the section height"});
+}
+
+TEST(ReadModel, TheBeadRegionAndFlangesReachTheFeTyre) {
+    const ModelSpec m = readModel(ModelDocument::parse(noseFe("bead_height=\"30 mm\" flange_height=\"20 mm\"",
+                                                              "<bead_rubber A=\"10 MPa\" B=\"2 MPa\" density=\"1800\"/>"),
+                                                       "good.xml"));
+    const FeTyreSpec& f = m.gears[0].fe_tyre;
+    EXPECT_DOUBLE_EQ(f.bead_height, 0.030);
+    EXPECT_DOUBLE_EQ(f.flange_height, 0.020);
+    EXPECT_DOUBLE_EQ(f.flange_thickness, 0.010);  // the default
+    EXPECT_DOUBLE_EQ(f.bead_rubber.A, 10e6);
+    EXPECT_DOUBLE_EQ(f.bead_rubber.B, 2e6);
+    EXPECT_DOUBLE_EQ(f.bead_rubber.nu, 0.49);  // the default
+    EXPECT_DOUBLE_EQ(f.bead_rubber.density, 1800);
+    // Absent, the main tyres have neither, and a bead rubber of the defaults.
+    EXPECT_EQ(m.gears[1].fe_tyre.bead_height, 0.0);
+    EXPECT_DOUBLE_EQ(m.gears[1].fe_tyre.bead_rubber.A, 16e6);
+}
+
+}  // namespace
+}  // namespace catapult

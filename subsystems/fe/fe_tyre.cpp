@@ -26,12 +26,34 @@ TyreMesh meshOf(const FeTyreParams& p) {
     }
 }
 
-MooneyRivlin rubberOf(const FeTyreParams& p) {
+MooneyRivlin rubberOf(const FeTyreParams& p, const MooneyRivlinParams& r, const char* what) {
     try {
-        return MooneyRivlin(p.rubber);
+        return MooneyRivlin(r);
     } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(p.name + " rubber: " + e.what());
+        throw std::invalid_argument(p.name + " " + what + ": " + e.what());
     }
+}
+
+// The hexahedra of the bead region (every node within bead_height above
+// the seat) or of the rest, as mesh indices, ascending.
+std::vector<int> elementsIn(const TyreMesh& mesh, const FeTyreParams& p, bool bead) {
+    std::vector<int> out;
+    for (std::size_t e = 0; e < mesh.hexahedra.size(); ++e) {
+        bool low = p.bead_height > 0;
+        for (int i : mesh.hexahedra[e]) {
+            const Vector3d& X = mesh.nodes[i];
+            low = low && std::hypot(X.x(), X.y()) <= p.geometry.rim_radius + p.bead_height + 1e-12;
+        }
+        if (low == bead) out.push_back(static_cast<int>(e));
+    }
+    return out;
+}
+
+std::vector<std::array<int, 8>> connectivityOf(const TyreMesh& mesh, const std::vector<int>& elements) {
+    std::vector<std::array<int, 8>> c;
+    c.reserve(elements.size());
+    for (int e : elements) c.push_back(mesh.hexahedra[e]);
+    return c;
 }
 
 std::vector<Vector3d> placed(const std::vector<Vector3d>& X_W, const RigidMotion& m) {
@@ -56,13 +78,48 @@ RigidMotion interpolate(const RigidMotion& m0, const RigidMotion& m1, double H, 
     return m;
 }
 
+// The rim's contour for the tyre's geometry, its penalty as the deck's,
+// sized for the step dt. Throws std::invalid_argument naming the tyre.
+RimContour rimContour(const FeTyreParams& p, double dt) {
+    RimContour r;
+    r.rim_radius = p.geometry.rim_radius;
+    r.flange_spacing = rimWidth(p.geometry);
+    r.flange_height = p.flange_height;
+    r.flange_thickness = p.flange_thickness;
+    r.penalty_scale = p.penalty_scale;
+    r.penalty_time_step = dt;
+    r.damping_ratio = p.contact_damping;
+    try {
+        validateRimContour(r);
+    } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(p.name + ": " + e.what());
+    }
+    return r;
+}
+
+// The nodes that can touch the rim: the rubber's inner and outer surfaces,
+// the bead nodes (held on the seat) excepted. Ascending.
+std::vector<int> rimSlaves(const TyreMesh& mesh, const std::vector<char>& is_rim) {
+    std::vector<char> on_surface(mesh.nodes.size(), 0);
+    for (const auto* quads : {&mesh.inner_quads, &mesh.outer_quads})
+        for (const std::array<int, 4>& q : *quads)
+            for (int i : q) on_surface[i] = 1;
+    std::vector<int> slaves;
+    for (std::size_t i = 0; i < on_surface.size(); ++i)
+        if (on_surface[i] && !is_rim[i]) slaves.push_back(static_cast<int>(i));
+    return slaves;
+}
+
 }  // namespace
 
 FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     : p_(p),
       mesh_(meshOf(p)),
-      rubber_(rubberOf(p)),
-      hex_(mesh_.hexahedra, mesh_.nodes, rubber_),
+      rubber_(rubberOf(p, p.rubber, "rubber")),
+      bead_rubber_(rubberOf(p, p.bead_rubber, "bead rubber")),
+      rubber_elements_(elementsIn(mesh_, p, false)),
+      bead_elements_(elementsIn(mesh_, p, true)),
+      hex_(connectivityOf(mesh_, rubber_elements_), mesh_.nodes, rubber_),
       membrane_(mesh_.inner_quads, mesh_.nodes, p.fabric) {
     if (!(p.inflation_pressure > 0))
         throw std::invalid_argument(p.name + ": attribute 'pressure': the inflation pressure must be > 0");
@@ -73,7 +130,9 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     is_rim_.assign(n, 0);
     for (int i : mesh_.rim_nodes) is_rim_[i] = 1;
     m_.assign(n, 0.0);
+    if (!bead_elements_.empty()) bead_hex_.emplace(connectivityOf(mesh_, bead_elements_), mesh_.nodes, bead_rubber_);
     hex_.accumulateLumpedMasses(m_);
+    if (bead_hex_) bead_hex_->accumulateLumpedMasses(m_);
     membrane_.addLumpedMasses(m_);
     inv_m_.resize(n);
     for (std::size_t i = 0; i < n; ++i) inv_m_[i] = is_rim_[i] ? 0.0 : 1.0 / m_[i];
@@ -106,6 +165,7 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     c.friction = p.friction;
     c.poisson_ratio = p.rubber.nu;
     contact_.emplace(mesh_.tread_nodes, x_, c);
+    if (p.flange_height > 0) rim_contact_.emplace(rimSlaves(mesh_, is_rim_), n, rimContour(p, dt_));
     evaluateForces(dt_);
 
     // The node at each node's mirror position about the mid-plane z = 0 of
@@ -175,6 +235,10 @@ void FeTyre::mirrorFrom(const FeTyre& other) {
     strain_energy_ = other.strain_energy_;
     damping_dissipation_ = other.damping_dissipation_;
     rim_work_ = other.rim_work_;
+    if (rim_contact_ && other.rim_contact_) rim_contact_->copyBooks(*other.rim_contact_);
+    rim_reaction_ = other.rim_reaction_;
+    rim_reaction_.force_on_rim = M * other.rim_reaction_.force_on_rim;
+    rim_reaction_.moment_on_rim = -(M * other.rim_reaction_.moment_on_rim);
     relax_damping_ = other.relax_damping_;
     carried_ = other.carried_;
     power_estimates_ = other.power_estimates_;
@@ -207,6 +271,7 @@ double FeTyre::estimateCriticalStep() {
     auto forces = [&](const std::vector<Vector3d>& x, std::vector<Vector3d>& f) {
         std::fill(f.begin(), f.end(), Vector3d::Zero());
         hex_.accumulateInternalForces(x, f);
+        if (bead_hex_) bead_hex_->accumulateInternalForces(x, f);
         membrane_.addInternalForces(x, f);
         std::fill(pe.begin(), pe.end(), Vector3d::Zero());
         gas_->addPressureForces(x, pe);
@@ -274,7 +339,10 @@ void FeTyre::updateStableStep() {
     dt_ = p_.step_safety * dt_crit_;
 }
 
-double FeTyre::rubberElementStep() const { return hex_.stableTimeStep(x_, p_.rubber_damping); }
+double FeTyre::rubberElementStep() const {
+    const double dt = hex_.stableTimeStep(x_, p_.rubber_damping);
+    return bead_hex_ ? std::min(dt, bead_hex_->stableTimeStep(x_, p_.rubber_damping)) : dt;
+}
 double FeTyre::fabricElementStep() const { return membrane_.stableTimeStep(x_); }
 
 double FeTyre::freeMass() const {
@@ -317,7 +385,16 @@ void FeTyre::evaluateForces(double dt) {
     std::fill(f_ext_.begin(), f_ext_.end(), Vector3d::Zero());
     std::fill(f_damp_.begin(), f_damp_.end(), Vector3d::Zero());
     // The rubber's elastic and (with hysteresis) damping forces in one pass.
-    const Hex8ForceResult r = hex_.accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_);
+    Hex8ForceResult r = hex_.accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_);
+    if (r.min_det_F_element >= 0) r.min_det_F_element = rubber_elements_[r.min_det_F_element];
+    if (bead_hex_) {
+        const Hex8ForceResult b = bead_hex_->accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_);
+        r.strain_energy += b.strain_energy;
+        if (b.min_det_F < r.min_det_F) {
+            r.min_det_F = b.min_det_F;
+            r.min_det_F_element = bead_elements_[b.min_det_F_element];
+        }
+    }
     strain_energy_ = r.strain_energy + membrane_.addInternalForces(x_, f_int_);
     status_.min_det_F = r.min_det_F;
     status_.min_det_F_element = r.min_det_F_element;
@@ -343,6 +420,11 @@ void FeTyre::evaluateForces(double dt) {
     const DeckContactReport c = contact_ ? contact_->step(dt, x_, v_half_, m_, f_ext_) : DeckContactReport{};
     status_.deck_load = c.normal_load;
     status_.nodes_in_contact = c.nodes_in_contact;
+    if (rim_contact_) {
+        rim_reaction_ = rim_contact_->step(dt, x_, v_half_, m_, RimPose{rim_.R, rim_.p, rim_.v, rim_.w}, f_ext_);
+        status_.rim_load = rim_reaction_.normal_load;
+        status_.nodes_on_rim = rim_reaction_.nodes_in_contact;
+    }
     // The free nodes' accelerations, their weight included (a bead node's
     // f_ext − f_int − f_damp is its load on the rim; its inertia and weight
     // are the wheel's, and its a_ is not used).
@@ -406,6 +488,10 @@ Wrench FeTyre::advance(double H, const RigidMotion& m0, const RigidMotion& m1) {
             const Vector3d F = rimForce(i);
             mean.force += F;
             mean.moment += (x_[i] - m.p).cross(F);
+        }
+        if (rim_contact_) {  // the flanges' and the seat's reaction, about the same centre
+            mean.force += rim_reaction_.force_on_rim;
+            mean.moment += rim_reaction_.moment_on_rim;
         }
     }
     mean.force /= steps;
@@ -604,6 +690,11 @@ FeTyreEnergies FeTyre::energies() const {
     e.contact = contact_ ? contact_->elasticEnergy() : 0.0;
     e.dissipated = damping_dissipation_ + (contact_ ? contact_->dissipatedEnergy() : 0.0);
     e.rim_work = rim_work_;
+    if (rim_contact_) {
+        e.contact += rim_contact_->elasticEnergy();
+        e.dissipated += rim_contact_->dissipatedEnergy();
+        e.rim_work += rim_contact_->rimWork();
+    }
     return e;
 }
 

@@ -33,6 +33,7 @@
 #include "subsystems/fe/hex8.h"
 #include "subsystems/fe/membrane.h"
 #include "subsystems/fe/mooney_rivlin.h"
+#include "subsystems/fe/rim_contact.h"
 #include "subsystems/fe/tyre_mesh.h"
 
 namespace catapult::fe {
@@ -51,6 +52,18 @@ struct FeTyreParams {
     double stiffening = 1.0;             ///< ε of Eq. 11
     double contact_thickness = 5e-3;     ///< H_cont of Eq. 11, m
     double contact_damping = 0.1;        ///< ξ of Eq. 12
+    /// The rim's flanges (RimContour): height above the seat and axial
+    /// thickness, m. With a flange the tyre's inner and outer surface nodes
+    /// are in penalty contact with the rim's seat and flanges (the deck
+    /// contact's n_p, step and ξ); 0: only the bead nodes hold the tyre.
+    double flange_height = 0.0;
+    double flange_thickness = 0.01;
+    /// The bead and apex region (the bead bundle, the apex filler and the
+    /// chafer over them): the rubber hexahedra whose nodes all lie within
+    /// bead_height above the rim seat, of their own, stiffer material
+    /// bead_rubber; 0: the whole rubber is `rubber`.
+    double bead_height = 0.0;
+    MooneyRivlinParams bead_rubber;
     double step_safety = 0.9;            ///< FE step over the critical step
     double gravity = 0.0;                ///< on the free nodes, along −z of G, m/s²
 };
@@ -90,6 +103,8 @@ struct FeTyreStatus {
     double time = 0;
     double deck_load = 0;      ///< Σ normal contact forces, N
     int nodes_in_contact = 0;
+    double rim_load = 0;       ///< Σ normal forces of the rim contact, N
+    int nodes_on_rim = 0;      ///< nodes in contact with the rim's seat or flanges
     double pressure = 0;       ///< gas, absolute, Pa
     double volume = 0;         ///< gas, m³
     double min_det_F = 1;      ///< smallest det F in the rubber
@@ -218,11 +233,15 @@ private:
 
     FeTyreParams p_;
     TyreMesh mesh_;
-    MooneyRivlin rubber_;
+    MooneyRivlin rubber_, bead_rubber_;
+    std::vector<int> rubber_elements_, bead_elements_;  // the mesh's hexahedra in each block, ascending
     Hex8Block hex_;
+    std::optional<Hex8Block> bead_hex_;    // the bead region, when it has elements
     MembraneBlock membrane_;
     std::optional<GasCavity> gas_;         // rebuilt when the gas is re-charged
     std::optional<DeckContact> contact_;   // sized for the step, so built after it
+    std::optional<RimContact> rim_contact_;  // with flanges; sized for the step too
+    RimContactReport rim_reaction_;        // the rim contact's load on the wheel at the last evaluation
     std::vector<char> is_rim_;
     std::vector<Eigen::Vector3d> X_W_;         // reference positions, wheel frame
     std::vector<Eigen::Vector3d> x_, v_, a_, v_half_, f_int_, f_ext_, f_damp_;
