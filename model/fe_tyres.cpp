@@ -86,10 +86,15 @@ TyreCurve staticCurve(const fe::FeTyre& inflated, const std::vector<double>& fra
     return c;
 }
 
-const std::vector<double>& calibrationFractions() {
+const std::vector<double>& calibrationFractions(const fe::FeTyreParams& p) {
     static const std::vector<double> f = {0.03, 0.06, 0.10, 0.15, 0.20, 0.26, 0.32,
                                           0.38, 0.44, 0.50, 0.56, 0.62, 0.68};
-    return f;
+    static const std::vector<double> deep = [] {
+        std::vector<double> d = f;
+        for (double x : {0.76, 0.84, 0.90}) d.push_back(x);
+        return d;
+    }();
+    return p.bead_height > 0 ? deep : f;
 }
 
 std::string feTyreKey(const fe::FeTyreParams& p) {

@@ -35,10 +35,13 @@ struct TyreCurve {
 TyreCurve staticCurve(const fe::FeTyre& inflated, const std::vector<double>& fractions);
 
 /// The fractions of the section height at which calibration presses the FE
-/// tyre: dense where the static loads are, on to 0.68, past the deepest
+/// tyre p: dense where the static loads are, on to 0.68, past the deepest
 /// deflection a default launch reaches at its release peak (about 0.65 on
-/// the nose tyres), so the reduced tyre never extrapolates in a launch.
-const std::vector<double>& calibrationFractions();
+/// the nose tyres), so the reduced tyre never extrapolates in a launch; and
+/// for a tyre with a bead region (p.bead_height > 0), which survives a press
+/// to its rim, on through 0.76 and 0.84 to 0.90, so that the reduced tyre
+/// follows it to bottoming (tests/fe/test_tyre_deep_press).
+const std::vector<double>& calibrationFractions(const fe::FeTyreParams& p);
 
 /// A key naming an FE tyre by everything that shapes its static curve (two
 /// gears with equal keys have the same tyre: one calibration serves both).

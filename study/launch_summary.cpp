@@ -27,6 +27,8 @@ void addPeaks(Summary& S, const Peaks& peaks, bool tail_bumper) {
     S["release_load_N"] = peaks.holdback_force;
     S["min_tail_clearance_m"] = tail_bumper ? std::optional<double>(peaks.tail_clearance) : std::nullopt;
     S["max_tail_bumper_force_N"] = tail_bumper ? std::optional<double>(peaks.tail_force) : std::nullopt;
+    S["max_nlg_tyre_deflection_ratio"] = peaks.nlg_deflection_ratio;
+    S["max_mlg_tyre_deflection_ratio"] = peaks.mlg_deflection_ratio;
 }
 
 // The attitude's keys and the series' first and last rows.
@@ -63,6 +65,9 @@ void addEnergy(Summary& S, const EnergyBooks& eb, double balance0) {
 void addFe(Summary& S, const cosim::FeTyreSet& tyres, const cosim::FePinLink& link, const EnergyBooks& eb) {
     S["fe_energy_J"] = eb.fe;
     S["fe_step_s"] = tyres.step();
+    S["nlg_bottomed_time_s"] = tyres.canBottom() ? std::optional<double>(tyres.bottomedTime(0)) : std::nullopt;
+    S["mlg_bottomed_time_s"] =
+        tyres.canBottom() ? std::optional<double>(std::max(tyres.bottomedTime(1), tyres.bottomedTime(2))) : std::nullopt;
     const fe::FePin& pin = link.pin();
     const fe::FePinEnergies pe = pin.energies();
     S["pin_elements"] = pin.block().elementCount();

@@ -98,7 +98,7 @@ void calibrateTyres(ModelDocument& doc, const ModelSpec& spec, bool quiet) {
         const std::string key = feTyreKey(feTyreParams(spec, g));
         if (!done.count(key)) {
             if (!quiet) std::cerr << "calibrating the " << spec.gears[g].name << " tyre...\n";
-            done[key] = staticCurve(inflatedTyre(spec, g), calibrationFractions());
+            done[key] = staticCurve(inflatedTyre(spec, g), calibrationFractions(feTyreParams(spec, g)));
         }
         const TyreCurve& c = done[key];
         std::vector<std::string> rows;

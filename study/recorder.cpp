@@ -62,6 +62,9 @@ void Peaks::add(const Snapshot& r) {
     nlg_stroke = std::max(nlg_stroke, n.stroke);
     mlg_stroke = std::max(mlg_stroke, 0.5 * (l.stroke + rr.stroke));
     holdback_force = std::max(holdback_force, r.holdback.element.force);
+    nlg_deflection_ratio = std::max(nlg_deflection_ratio, n.max_deflection / section[0]);
+    mlg_deflection_ratio =
+        std::max({mlg_deflection_ratio, l.max_deflection / section[1], rr.max_deflection / section[2]});
 }
 
 Recorder::Recorder(const LaunchModel& m, const EnergyAudit& audit, double x0, double shuttle_start,
@@ -73,6 +76,7 @@ Recorder::Recorder(const LaunchModel& m, const EnergyAudit& audit, double x0, do
         series_.columns.push_back("tail_bumper_force_N");
     }
     series_.rows.reserve(rows);
+    for (const GearForce* g : m.gears) peaks_.section.push_back(g->sectionHeight());
 }
 
 void Recorder::checkTyres(const Snapshot& r, double t) const {

@@ -19,6 +19,10 @@ namespace catapult {
 struct Peaks {
     double nlg_force = 0, mlg_force = 0, nlg_stroke = 0, mlg_stroke = 0, holdback_force = 0;
     double tail_clearance = std::numeric_limits<double>::infinity(), tail_force = 0;
+    /// The largest tyre deflection of the nose gear and of either main gear
+    /// over the section height (GearForce::sectionHeight).
+    double nlg_deflection_ratio = 0, mlg_deflection_ratio = 0;
+    std::vector<double> section;  ///< per gear, m
     void add(const Snapshot& r);
 };
 

@@ -103,7 +103,7 @@ double GearForce::maxDeflection(const State& s) const {
 }
 
 std::optional<TyreOnRim> GearForce::tyreOnRim(const GearReport& r) const {
-    const double limit = tyre_.params().outer_radius - tyre_.params().rim_radius;
+    const double limit = sectionHeight();
     std::optional<TyreOnRim> deepest;
     for (int i = 0; i < r.wheels; ++i) {
         const double d = r.tyres[i].deflection;

@@ -81,6 +81,9 @@ public:
     /// the first): one rule for the hook-up (bad input) and the run (a
     /// failed run).
     std::optional<TyreOnRim> tyreOnRim(const GearReport& r) const;
+    /// The tyres' section height, outer_radius − rim_radius (the unloaded
+    /// radius deflections count from), m.
+    double sectionHeight() const { return tyre_.params().outer_radius - tyre_.params().rim_radius; }
     const std::string& name() const { return name_; }
     const OleoStrut& strut() const { return strut_; }
     const AnalyticTyre& tyre() const { return tyre_; }

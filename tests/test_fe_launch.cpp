@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -183,6 +184,34 @@ TEST(FeLaunch, ASteepBarCrushesTheNoseTyresAndTheRunSaysHowFar) {
     }
 }
 
+// The same steep bar, steeper (50 deg, the seed's steepest case), on FE
+// tyres with their bead regions of a stiffer rubber and the rims' flanges as
+// a contact surface (README: the bead region and the rim's flanges): past
+// the release and the nose gear's load peak (0.6 s) no element inverts, the
+// nose tyres are pressed deeper than the 40 deg run reached before it
+// stopped (68 %), and the books close.
+TEST(FeLaunch, ASteepBarWithBeadRegionsAndFlangesRunsPastTheNoseLoadPeak) {
+    std::vector<std::string> o = {"simulation@fidelity=full", "simulation@t_end=0.6 s", "launch_bar@angle=50 deg"};
+    for (const char* g : {"nose", "main_left", "main_right"}) {
+        o.push_back(std::string("gear[") + g + "]/tyre/fe@bead_height=30 mm");
+        o.push_back(std::string("gear[") + g + "]/tyre/fe@flange_height=20 mm");
+    }
+    const LaunchResult r = runLaunch(loadModel(kModel, o));
+    const auto& S = r.summary;
+    std::printf("[ figures  ] 50 deg: peak nose gear %.1f kN, nose tyres to %.0f %% of their section, bottomed "
+                "%.4f s; release %.4f s; energy residual %.2g\n",
+                *S.at("max_nlg_force_N") / 1e3, 100 * *S.at("max_nlg_tyre_deflection_ratio"),
+                *S.at("nlg_bottomed_time_s"), *S.at("release_time_s"), *S.at("energy_residual"));
+    ASSERT_TRUE(S.at("release_time_s"));
+    EXPECT_GT(*S.at("max_nlg_force_N"), 600e3) << "the seed's 50 deg case: about 640 kN on the reduced model";
+    EXPECT_GT(*S.at("max_nlg_tyre_deflection_ratio"), 0.68);
+    EXPECT_LT(*S.at("energy_residual"), 1e-4);
+    // A tyre that bottomed says so, and the summary times it.
+    bool told = false;
+    for (const std::string& e : r.events) told = told || e.find("nose tyre 1 bottomed on its rim") != std::string::npos;
+    EXPECT_EQ(told, *S.at("nlg_bottomed_time_s") > 0);
+}
+
 // The full launch (FE tyres, FE pin) against the reduced one whose analytic
 // tyres follow the FE tyres' static curves (what `catapult calibrate`
 // writes) and whose release element follows the FE pin's pull:
@@ -196,7 +225,8 @@ TEST(FeLaunch, FullAndCalibratedReducedAgreeOnEndSpeedAndPeakGearLoads) {
     std::map<std::string, TyreCurve> curves;
     for (std::size_t g = 0; g < base.gears.size(); ++g) {
         const std::string key = feTyreKey(feTyreParams(base, g));
-        if (!curves.count(key)) curves[key] = staticCurve(inflatedTyre(base, g), calibrationFractions());
+        if (!curves.count(key))
+            curves[key] = staticCurve(inflatedTyre(base, g), calibrationFractions(feTyreParams(base, g)));
         const TyreCurve& c = curves[key];
         AnalyticTyreParams& t = reduced.gears[g].tyre;
         t.outer_radius = c.inflated_radius;

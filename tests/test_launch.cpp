@@ -1,5 +1,6 @@
 // Integration: the default launch at reduced fidelity, from holdback
 // tensioning to fly-away, asserting physics: phases, loads and balances.
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -147,6 +148,32 @@ TEST(TailStrike, BumperHoldsTheTailAndTheBooksClose) {
     bool listed = false;
     for (const std::string& e : r.events) listed = listed || e.find("tail_strike") != std::string::npos;
     EXPECT_TRUE(listed);
+}
+
+}  // namespace
+}  // namespace catapult
+
+namespace catapult {
+namespace {
+
+// The summary's deflection ratios: the largest tyre deflection over the
+// section height, taken at every step, so at least the series' own largest
+// (whose rows are a subset of the times) and within a step's change of it.
+TEST_F(DefaultLaunch, TyreDeflectionRatiosAreTheSeriesLargestOverTheSectionHeight) {
+    for (const char* gear : {"nlg", "mlg"}) {
+        const auto c = result_->series.column(std::string(gear) + "_tyre_deflection_m");
+        const double largest = *std::max_element(c.begin(), c.end());
+        const AnalyticTyreParams& t = spec_->gears[gear[0] == 'n' ? 0 : 1].tyre;
+        const double ratio = largest / (t.outer_radius - t.rim_radius);
+        const double summary = key(std::string("max_") + gear + "_tyre_deflection_ratio");
+        // The series' main gear column is the mean of the two mains (equal
+        // in this symmetric launch); within 1e-3 of the ratio: the peak
+        // between two 1 ms rows.
+        EXPECT_GE(summary, ratio - 1e-12) << gear;
+        EXPECT_NEAR(summary, ratio, 1e-3) << gear;
+        EXPECT_GT(summary, 0.2) << gear << ": the release peak presses the tyres far beyond their static deflection";
+        EXPECT_LT(summary, 1.0) << gear;
+    }
 }
 
 }  // namespace

@@ -57,7 +57,7 @@ bool mirrorImages(const fe::RigidMotion& a, const fe::RigidMotion& b) {
 
 FeTyreSet::FeTyreSet(const ModelSpec& spec, const LaunchModel& m, State& s,
                      const std::vector<const fe::FeTyre*>& inflated, bool mirror)
-    : gear_contact_(spec.gears.size(), 1), contact_(spec.gears.size(), 0) {
+    : gear_contact_(spec.gears.size(), 1), contact_(spec.gears.size(), 0), bottomed_time_(spec.gears.size(), 0.0) {
     m.system.realize(s, SimTK::Stage::Velocity);
     std::vector<std::string> keys;
     for (std::size_t g = 0; g < spec.gears.size(); ++g) keys.push_back(feTyreKey(feTyreParams(spec, g)));
@@ -147,6 +147,12 @@ void FeTyreSet::attach(const LaunchModel& m, State& s) {
 
 double FeTyreSet::step() const { return w_.empty() ? 0.0 : w_.front().tyre.step(); }
 
+bool FeTyreSet::canBottom() const {
+    for (const Wheel& w : w_)
+        if (w.tyre.params().flange_height > 0) return true;
+    return false;
+}
+
 int FeTyreSet::macroStepLimit() const {
     // With every tyre carried rigidly (in the air) nothing stiff couples the
     // tyres to the aircraft.
@@ -203,8 +209,28 @@ void FeTyreSet::hold(State& s, double H, EventSink& events) {
         m_->gears[w.gear]->setHeldLoad(s, w.wheel, held);
         w.m0 = w.m1;
     }
+    noteBottoming(s.getTime(), H, events);
     carryOrThaw(s.getTime() + H, events);
     noteLiftoff(s.getTime(), events);
+}
+
+// A tyre has bottomed when its inside bears on the rim (the tread squeezed
+// between the flange tops and the deck): told as it starts and ends, and
+// timed per gear.
+void FeTyreSet::noteBottoming(double t, double H, EventSink& events) {
+    std::vector<char> gear_bottomed(bottomed_time_.size(), 0);
+    for (Wheel& w : w_) {
+        const fe::FeTyreStatus& st = (w.image_of >= 0 ? w_[w.image_of] : w).tyre.status();
+        const bool now = st.inner_nodes_on_rim > 0;
+        if (now && !w.bottomed)
+            events.note(t, fmt::format("{} bottomed on its rim ({:.1f} kN on the deck, {:.1f} kN on the rim)", w.name,
+                                       st.deck_load / 1e3, st.rim_load / 1e3));
+        if (!now && w.bottomed) events.note(t, fmt::format("{} off its rim again", w.name));
+        w.bottomed = now;
+        if (now) gear_bottomed[w.gear] = 1;
+    }
+    for (std::size_t g = 0; g < gear_bottomed.size(); ++g)
+        if (gear_bottomed[g]) bottomed_time_[g] += H;
 }
 
 // Tyres in the air are carried rigidly; near the deck integrated again.

@@ -52,6 +52,11 @@ public:
     void attach(const LaunchModel& m, SimTK::State& s);
     /// The stable step of the first tyre, s (the run's summary).
     double step() const;
+    /// Whether the tyres can bottom on their rims (they have flanges to
+    /// bottom on), and how long a tyre of gear g was bottomed (its inside on
+    /// the rim) over the run, s.
+    bool canBottom() const;
+    double bottomedTime(std::size_t gear) const { return bottomed_time_[gear]; }
 
     int macroStepLimit() const override;
     void prepare(const SimTK::State& s, double H, EventSink& events) override;
@@ -77,12 +82,14 @@ private:
         double off_deck_since = -1;  // since when no node has touched the deck, s (−1: on it)
         double spin_lag = std::numeric_limits<double>::quiet_NaN();  // FeTyre::spinLag at the last exchange, rad/s
         int image_of = -1;  // while its wheel moves as the mirror image of that one's: not integrated
+        bool bottomed = false;  // its inside on the rim at the last exchange
         std::string name{};  // "nose tyre 2", for the run's events
         std::string part{};  // "nose_2", its VTK part
     };
     void pairMirrorImages(const std::vector<std::string>& keys, const std::vector<fe::Wrench>& at_rest);
     void carryOrThaw(double t_end_step, EventSink& events);
     void noteLiftoff(double t, EventSink& events);
+    void noteBottoming(double t, double H, EventSink& events);
 
     const LaunchModel* m_ = nullptr;  // the launch model, once attached
     std::vector<Wheel> w_;
@@ -91,6 +98,7 @@ private:
     bool restep_ = false;              // the step re-estimates the stable steps
     double next_restep_ = 5e-3;        // s
     std::vector<int> gear_contact_, contact_;  // per gear: nodes on the deck at the last and this step
+    std::vector<double> bottomed_time_;        // per gear, s
     std::vector<fe::VtkGrid> grids_;    // made at the first frame
 };
 

@@ -98,16 +98,27 @@ RimContour rimContour(const FeTyreParams& p, double dt) {
 }
 
 // The nodes that can touch the rim: the rubber's inner and outer surfaces,
-// the bead nodes (held on the seat) excepted. Ascending.
-std::vector<int> rimSlaves(const TyreMesh& mesh, const std::vector<char>& is_rim) {
+// the bead nodes (held on the seat) excepted, ascending; and which of them
+// are the tread's inside (bit 1 of on_surface: nodes of the inner faces of
+// tread-region hexahedra), whose contact with the rim is bottoming (the
+// lower sidewalls' inside may lean on the flanges from inflation on).
+RimContact rimContact(const TyreMesh& mesh, const std::vector<char>& is_rim, const RimContour& contour) {
     std::vector<char> on_surface(mesh.nodes.size(), 0);
-    for (const auto* quads : {&mesh.inner_quads, &mesh.outer_quads})
-        for (const std::array<int, 4>& q : *quads)
-            for (int i : q) on_surface[i] = 1;
+    for (const std::array<int, 4>& q : mesh.outer_quads)
+        for (int i : q) on_surface[i] |= 1;
+    for (std::size_t k = 0; k < mesh.inner_quads.size(); ++k) {
+        // Inner quad k is the ζ = −1 face of hexahedron k·N_t (tyre_mesh.h).
+        const bool tread = mesh.region[k * mesh.through] == TyreRegion::Tread;
+        for (int i : mesh.inner_quads[k]) on_surface[i] |= tread ? 2 : 1;
+    }
     std::vector<int> slaves;
+    std::vector<char> inner;
     for (std::size_t i = 0; i < on_surface.size(); ++i)
-        if (on_surface[i] && !is_rim[i]) slaves.push_back(static_cast<int>(i));
-    return slaves;
+        if (on_surface[i] && !is_rim[i]) {
+            slaves.push_back(static_cast<int>(i));
+            inner.push_back((on_surface[i] & 2) ? 1 : 0);
+        }
+    return RimContact(std::move(slaves), mesh.nodes.size(), contour, std::move(inner));
 }
 
 }  // namespace
@@ -165,7 +176,7 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     c.friction = p.friction;
     c.poisson_ratio = p.rubber.nu;
     contact_.emplace(mesh_.tread_nodes, x_, c);
-    if (p.flange_height > 0) rim_contact_.emplace(rimSlaves(mesh_, is_rim_), n, rimContour(p, dt_));
+    if (p.flange_height > 0) rim_contact_.emplace(rimContact(mesh_, is_rim_, rimContour(p, dt_)));
     evaluateForces(dt_);
 
     // The node at each node's mirror position about the mid-plane z = 0 of
@@ -424,6 +435,7 @@ void FeTyre::evaluateForces(double dt) {
         rim_reaction_ = rim_contact_->step(dt, x_, v_half_, m_, RimPose{rim_.R, rim_.p, rim_.v, rim_.w}, f_ext_);
         status_.rim_load = rim_reaction_.normal_load;
         status_.nodes_on_rim = rim_reaction_.nodes_in_contact;
+        status_.inner_nodes_on_rim = rim_reaction_.inner_in_contact;
     }
     // The free nodes' accelerations, their weight included (a bead node's
     // f_ext − f_int − f_damp is its load on the rim; its inertia and weight

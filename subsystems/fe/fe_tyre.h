@@ -105,6 +105,7 @@ struct FeTyreStatus {
     int nodes_in_contact = 0;
     double rim_load = 0;       ///< Σ normal forces of the rim contact, N
     int nodes_on_rim = 0;      ///< nodes in contact with the rim's seat or flanges
+    int inner_nodes_on_rim = 0;  ///< of them, on the tread's inside: the tyre has bottomed on its rim
     double pressure = 0;       ///< gas, absolute, Pa
     double volume = 0;         ///< gas, m³
     double min_det_F = 1;      ///< smallest det F in the rubber

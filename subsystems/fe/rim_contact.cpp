@@ -74,9 +74,14 @@ void validateRimContour(const RimContour& r) {
     if (!(r.damping_ratio >= 0)) fail("the damping ratio must be >= 0");
 }
 
-RimContact::RimContact(std::vector<int> slave_nodes, std::size_t num_nodes, const RimContour& rim)
-    : slaves_(std::move(slave_nodes)), rim_(rim) {
+RimContact::RimContact(std::vector<int> slave_nodes, std::size_t num_nodes, const RimContour& rim,
+                       std::vector<char> inner)
+    : slaves_(std::move(slave_nodes)), inner_(std::move(inner)), rim_(rim) {
     validateRimContour(rim);
+    if (inner_.empty()) inner_.assign(slaves_.size(), 0);
+    if (inner_.size() != slaves_.size())
+        throw std::invalid_argument("rim contact: " + std::to_string(inner_.size()) + " inner flags for " +
+                                    std::to_string(slaves_.size()) + " slaves");
     std::vector<char> seen(num_nodes, 0);
     for (int i : slaves_) {
         if (i < 0 || std::size_t(i) >= num_nodes)
@@ -95,7 +100,8 @@ RimContactReport RimContact::step(double dt, const std::vector<Vector3d>& x, con
     // Nothing of the rim stands above the flange tops: most slaves (the
     // tread, the upper sidewalls) are passed over on ρ² alone.
     const double r_top = rim_.rim_radius + rim_.flange_height, r_top2 = r_top * r_top;
-    for (int i : slaves_) {
+    for (std::size_t s = 0; s < slaves_.size(); ++s) {
+        const int i = slaves_[s];
         const Vector3d rel = x[i] - rim.p;
         const Vector3d X = rim.R.transpose() * rel;  // wheel frame
         const double rho2 = X.x() * X.x() + X.y() * X.y();
@@ -123,6 +129,7 @@ RimContactReport RimContact::step(double dt, const std::vector<Vector3d>& x, con
         r.moment_on_rim -= rel.cross(f);
         r.normal_load += fn;
         ++r.nodes_in_contact;
+        r.inner_in_contact += inner_[s] ? 1 : 0;
         r.deepest = std::max(r.deepest, delta);
     }
     return r;

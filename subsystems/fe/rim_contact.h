@@ -74,15 +74,18 @@ struct RimContactReport {
     Eigen::Vector3d moment_on_rim = Eigen::Vector3d::Zero();  ///< Σ (x − p) × −f, N·m
     double normal_load = 0;   ///< Σ |f|, N
     int nodes_in_contact = 0;
+    int inner_in_contact = 0; ///< of them, slaves marked inner (a tyre's inside: it has bottomed)
     double deepest = 0;       ///< largest δ, m
 };
 
 class RimContact final {
 public:
     /// slave_nodes: node indices that can touch the rim, each once, below
-    /// num_nodes. Throws std::invalid_argument for an invalid contour or
-    /// slave list.
-    RimContact(std::vector<int> slave_nodes, std::size_t num_nodes, const RimContour& rim);
+    /// num_nodes; inner (empty, or one flag per slave): the slaves on the
+    /// tyre's inside, whose contact with the rim is bottoming. Throws
+    /// std::invalid_argument for an invalid contour or slave list.
+    RimContact(std::vector<int> slave_nodes, std::size_t num_nodes, const RimContour& rim,
+               std::vector<char> inner = {});
 
     /// Once per explicit step, after the positions have been updated: the
     /// slaves' contact forces at positions x (m) with velocities v (m/s, the
@@ -104,6 +107,7 @@ public:
 
 private:
     std::vector<int> slaves_;
+    std::vector<char> inner_;  // per slave
     RimContour rim_;
     double elastic_ = 0, dissipated_ = 0, rim_work_ = 0;
 };

@@ -222,6 +222,18 @@ TEST(RimContact, AMovingRimDoesTheWorkThatThrowsANodeOff) {
     EXPECT_NEAR(contact.rimWork(), ke + contact.elasticEnergy(), 2e-3 * ke);
 }
 
+TEST(RimContact, ContactsOfInnerSlavesAreCountedApart) {
+    // Two nodes in the seat, the second marked as the tyre's inside.
+    const RimPose pose;
+    std::vector<Vector3d> x = {Vector3d(0.126, 0, 0), Vector3d(0, 0.126, 0.01)};
+    std::vector<Vector3d> v(2, Vector3d::Zero()), f(2, Vector3d::Zero());
+    RimContact contact({0, 1}, 2, rim(), {0, 1});
+    const RimContactReport r = contact.step(1e-7, x, v, {1e-3, 1e-3}, pose, f);
+    EXPECT_EQ(r.nodes_in_contact, 2);
+    EXPECT_EQ(r.inner_in_contact, 1);
+    expectThrowsWith([] { RimContact({0, 1}, 2, rim(), {1}); }, "1 inner flags for 2 slaves");
+}
+
 TEST(RimContactValidation, RejectsContoursAndSlaveListsNamingWhatIsWrong) {
     auto with = [](auto edit) {
         RimContour c = rim();

@@ -6,6 +6,7 @@
 // the nose tyre's inverts near 72 % of its section height (223 kN), finer
 // meshes sooner. With them the load keeps rising to 90 % of the section
 // height and no element inverts.
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -48,6 +49,20 @@ void expectRisingLoad(const std::vector<double>& loads, const char* gear) {
     // tyre, whose inner tread meets the flange tops by 90 %, and 1.05 on
     // the main tyre).
     EXPECT_GT(loads[6] - loads[5], 0.9 * (loads[2] - loads[1])) << gear;
+}
+
+TEST(TyreDeepPress, CalibrationPressesATyreWithABeadRegionTo90Percent) {
+    // catapult calibrate's rows: to 68 % of the section height for the
+    // default tyres (their bead elements invert near 75 %), to 90 % for a
+    // tyre with a bead region, which the presses below show carries it.
+    ModelSpec spec = loadModel(kModel, {});
+    const std::vector<double>& plain = calibrationFractions(feTyreParams(spec, 0));
+    spec.gears[0].fe_tyre.bead_height = 0.03;
+    const std::vector<double>& deep = calibrationFractions(feTyreParams(spec, 0));
+    EXPECT_DOUBLE_EQ(plain.back(), 0.68);
+    EXPECT_DOUBLE_EQ(deep.back(), 0.90);
+    EXPECT_TRUE(std::equal(plain.begin(), plain.end(), deep.begin())) << "the same rows, then deeper ones";
+    EXPECT_EQ(deep.size(), plain.size() + 3);
 }
 
 TEST(TyreDeepPress, TheNoseTyreCarriesARisingLoadTo90PercentOfItsSection) {
