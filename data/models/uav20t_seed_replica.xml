@@ -179,8 +179,8 @@
        see subsystems/fe/fe_pin.h; mass scaling to 10 us while tensioning, 2 us from necking on).
        The reduced model's lumped element is the FE pin's image: <pull_point> rows are the pin's own
        pull against its elongation in a slow pull (the bar excluded), <fracture_point> rows its
-       elongation at the first element failure for several fracture strains; `catapult calibrate
-       --pin-only` writes them for the pin pin_calibration names (a run with rows of another pin, or
+       elongation at the first element failure for several fracture strains; `catapult calibrate`
+       with its pin-only option writes them for the pin pin_calibration names (a run with rows of another pin, or
        an eps_m outside them, pulls the FE pin itself first). -->
   <holdback fitting_x="-0.20 m" fitting_z="0.45 m" length="1.2 m" bar_stiffness="1.0e8 N/m">
     <release_element material="seed_replica" neck_diameter="20 mm" neck_length="25 mm"

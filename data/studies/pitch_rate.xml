@@ -3,7 +3,7 @@
   The nose strut's orifices and the launch bar angle chosen for the fly-away pitch rate (seed,
   section 4.1: the bar angle and the nose strut's extension shape the pitch attitude during the
   stroke and the pitch rate after it). Run with
-    catapult optimize data/studies/pitch_rate.xml [--jobs N]
+    catapult optimize data/studies/pitch_rate.xml  (option: jobs N)
   On the reduced model (the optimiser's launches); the optimum is then run at full fidelity into
   verify/ and compared with the reduced prediction in result.json.
 

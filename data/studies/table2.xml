@@ -4,9 +4,9 @@
   fracture strain of the holdback's release element (0.28, 0.32) at 40 and 45 deg; plus the 0.27 and
   0.33 cases at 40 and 45 deg of its section 4.2. The paper's runs end at 3.8 s (nose gear
   extension and take-off); so do these. Run with
-    catapult sweep data/studies/table2.xml [--jobs N]
+    catapult sweep data/studies/table2.xml  (option: jobs N)
   and plot with scripts/plot.py results/table2.
-  Reduced fidelity: at full fidelity (--fidelity full) only the 35 deg case runs through; from
+  Reduced fidelity: at full fidelity (option fidelity full) only the 35 deg case runs through; from
   40 deg on the nose gear's load after the release (458 kN at 40 deg, 643 kN at 50 deg in the
   reduced model, on two 22x6.6-10 tyres) crushes the FE nose tyres, and the run stops with a rubber
   element inverted at 0.38-0.41 s (recorded as a failed case).
