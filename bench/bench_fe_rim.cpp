@@ -5,6 +5,7 @@
 // the common case, a distance test per node) and with every node moved
 // 3 mm towards the axle (the lower sidewalls and beads' neighbours in
 // contact). The counter `time/node` is the wall time per slave per step.
+#include "subsystems/fe/fe_tyre.h"
 #include "subsystems/fe/rim_contact.h"
 #include "subsystems/fe/tyre_mesh.h"
 
@@ -26,14 +27,6 @@ using Eigen::Vector3d;
 void BM_RimContactStep(benchmark::State& state) {
     const TyreGeometry g{};
     const TyreMesh mesh = catapult::fe::generateTyreMesh(g);
-    std::vector<char> bead(mesh.nodes.size(), 0), surface(mesh.nodes.size(), 0);
-    for (int i : mesh.rim_nodes) bead[i] = 1;
-    for (const auto* quads : {&mesh.inner_quads, &mesh.outer_quads})
-        for (const auto& q : *quads)
-            for (int i : q) surface[i] = 1;
-    std::vector<int> slaves;
-    for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
-        if (surface[i] && !bead[i]) slaves.push_back(static_cast<int>(i));
     RimContour rim;
     rim.rim_radius = g.rim_radius;
     rim.flange_spacing = catapult::fe::rimWidth(g);
@@ -46,16 +39,17 @@ void BM_RimContactStep(benchmark::State& state) {
             p.head<2>() *= (rho - 0.003) / rho;
         }
     const std::vector<double> m(x.size(), 2e-3);
-    RimContact contact(slaves, x.size(), rim);
+    RimContact contact = catapult::fe::tyreRimContact(mesh, rim);
+    const std::size_t slaves = contact.slaveNodes().size();
     int in_contact = 0;
     for (auto _ : state) {
         in_contact = contact.step(1e-7, x, v, m, {}, f).nodes_in_contact;
         benchmark::ClobberMemory();
     }
-    state.counters["time/node"] = benchmark::Counter(static_cast<double>(slaves.size()),
+    state.counters["time/node"] = benchmark::Counter(static_cast<double>(slaves),
                                                      benchmark::Counter::kIsIterationInvariantRate |
                                                          benchmark::Counter::kInvert);
-    state.counters["slaves"] = static_cast<double>(slaves.size());
+    state.counters["slaves"] = static_cast<double>(slaves);
     state.counters["in_contact"] = in_contact;
     state.SetLabel(state.range(0) == 0 ? "as generated" : "moved 3 mm towards the axle");
 }

@@ -428,7 +428,10 @@ private:
                  "flange_height " + mm(f.flange_height) + " is not below the tread's inside (section height " +
                      mm(section) + " less tread_thickness " + mm(f.tread_thickness) +
                      "): the flanges would stand higher than the tyre's section");
-        const double b = f.rim_width > 0 ? f.rim_width : fe::kDefaultRimWidthRatio * g.tyre.section_width;
+        fe::TyreGeometry geometry;  // the FE mesh's own rule for the rim width
+        geometry.rim_width = f.rim_width;
+        geometry.section_width = g.tyre.section_width;
+        const double b = fe::rimWidth(geometry);
         if (!(b + 2 * f.flange_thickness < g.tyre.section_width))
             fail(at_.fes[i], "flange_thickness",
                  "rim_width " + mm(b) + " plus two flanges of " + mm(f.flange_thickness) + " is not < section_width " +

@@ -204,7 +204,11 @@ TEST(FeLaunch, ASteepBarWithBeadRegionsAndFlangesRunsPastTheNoseLoadPeak) {
                 *S.at("nlg_bottomed_time_s"), *S.at("release_time_s"), *S.at("energy_residual"));
     ASSERT_TRUE(S.at("release_time_s"));
     EXPECT_GT(*S.at("max_nlg_force_N"), 600e3) << "the seed's 50 deg case: about 640 kN on the reduced model";
+    // Deeper than the 40 deg run on plain tyres reached before its bead element
+    // inverted (68 %); measured 86 %.
     EXPECT_GT(*S.at("max_nlg_tyre_deflection_ratio"), 0.68);
+    // Measured 2.3e-5, as the default launch's 6.2e-5 order: the rim contact's
+    // springs, damping and rim work are in the books.
     EXPECT_LT(*S.at("energy_residual"), 1e-4);
     // A tyre that bottomed says so, and the summary times it.
     bool told = false;

@@ -57,7 +57,8 @@ bool mirrorImages(const fe::RigidMotion& a, const fe::RigidMotion& b) {
 
 FeTyreSet::FeTyreSet(const ModelSpec& spec, const LaunchModel& m, State& s,
                      const std::vector<const fe::FeTyre*>& inflated, bool mirror)
-    : gear_contact_(spec.gears.size(), 1), contact_(spec.gears.size(), 0), bottomed_time_(spec.gears.size(), 0.0) {
+    : gear_contact_(spec.gears.size(), 1), contact_(spec.gears.size(), 0), bottomed_time_(spec.gears.size(), 0.0),
+      gear_bottomed_(spec.gears.size(), 0) {
     m.system.realize(s, SimTK::Stage::Velocity);
     std::vector<std::string> keys;
     for (std::size_t g = 0; g < spec.gears.size(); ++g) keys.push_back(feTyreKey(feTyreParams(spec, g)));
@@ -218,7 +219,8 @@ void FeTyreSet::hold(State& s, double H, EventSink& events) {
 // between the flange tops and the deck): told as it starts and ends, and
 // timed per gear.
 void FeTyreSet::noteBottoming(double t, double H, EventSink& events) {
-    std::vector<char> gear_bottomed(bottomed_time_.size(), 0);
+    std::vector<char>& gear_bottomed = gear_bottomed_;  // the step's, reused
+    std::fill(gear_bottomed.begin(), gear_bottomed.end(), 0);
     for (Wheel& w : w_) {
         const fe::FeTyreStatus& st = (w.image_of >= 0 ? w_[w.image_of] : w).tyre.status();
         const bool now = st.inner_nodes_on_rim > 0;

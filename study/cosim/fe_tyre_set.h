@@ -99,6 +99,7 @@ private:
     double next_restep_ = 5e-3;        // s
     std::vector<int> gear_contact_, contact_;  // per gear: nodes on the deck at the last and this step
     std::vector<double> bottomed_time_;        // per gear, s
+    std::vector<char> gear_bottomed_;          // per gear: a tyre bottomed in this step
     std::vector<fe::VtkGrid> grids_;    // made at the first frame
 };
 

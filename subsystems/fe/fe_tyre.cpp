@@ -97,12 +97,12 @@ RimContour rimContour(const FeTyreParams& p, double dt) {
     return r;
 }
 
-// The nodes that can touch the rim: the rubber's inner and outer surfaces,
-// the bead nodes (held on the seat) excepted, ascending; and which of them
-// are the tread's inside (bit 1 of on_surface: nodes of the inner faces of
-// tread-region hexahedra), whose contact with the rim is bottoming (the
-// lower sidewalls' inside may lean on the flanges from inflation on).
-RimContact rimContact(const TyreMesh& mesh, const std::vector<char>& is_rim, const RimContour& contour) {
+
+}  // namespace
+
+RimContact tyreRimContact(const TyreMesh& mesh, const RimContour& contour) {
+    // Bit 0: an outer-surface node or an inner one off the tread; bit 1: the
+    // tread's inside (nodes of the inner faces of tread-region hexahedra).
     std::vector<char> on_surface(mesh.nodes.size(), 0);
     for (const std::array<int, 4>& q : mesh.outer_quads)
         for (int i : q) on_surface[i] |= 1;
@@ -111,17 +111,16 @@ RimContact rimContact(const TyreMesh& mesh, const std::vector<char>& is_rim, con
         const bool tread = mesh.region[k * mesh.through] == TyreRegion::Tread;
         for (int i : mesh.inner_quads[k]) on_surface[i] |= tread ? 2 : 1;
     }
+    for (int i : mesh.rim_nodes) on_surface[i] = 0;  // held on the seat
     std::vector<int> slaves;
     std::vector<char> inner;
     for (std::size_t i = 0; i < on_surface.size(); ++i)
-        if (on_surface[i] && !is_rim[i]) {
+        if (on_surface[i]) {
             slaves.push_back(static_cast<int>(i));
             inner.push_back((on_surface[i] & 2) ? 1 : 0);
         }
     return RimContact(std::move(slaves), mesh.nodes.size(), contour, std::move(inner));
 }
-
-}  // namespace
 
 FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     : p_(p),
@@ -176,7 +175,7 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     c.friction = p.friction;
     c.poisson_ratio = p.rubber.nu;
     contact_.emplace(mesh_.tread_nodes, x_, c);
-    if (p.flange_height > 0) rim_contact_.emplace(rimContact(mesh_, is_rim_, rimContour(p, dt_)));
+    if (p.flange_height > 0) rim_contact_.emplace(tyreRimContact(mesh_, rimContour(p, dt_)));
     evaluateForces(dt_);
 
     // The node at each node's mirror position about the mid-plane z = 0 of

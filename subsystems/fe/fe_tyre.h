@@ -112,6 +112,13 @@ struct FeTyreStatus {
     int min_det_F_element = -1;  ///< the hexahedron it is in
 };
 
+/// The rim contact of a tyre mesh: every node of the rubber's inner and
+/// outer surfaces but the bead nodes (held on the seat) is a slave, ascending;
+/// those of the tread's inside (the inner faces of tread-region hexahedra)
+/// are marked inner, their contact with the rim being bottoming (the lower
+/// sidewalls' inside may lean on the flanges from inflation on).
+RimContact tyreRimContact(const TyreMesh& mesh, const RimContour& contour);
+
 /// Copyable: an inflated tyre can be copied to the other wheels of its size.
 class FeTyre final {
 public:
