@@ -97,6 +97,19 @@ const std::vector<double>& calibrationFractions(const fe::FeTyreParams& p) {
     return p.bead_height > 0 ? deep : f;
 }
 
+std::vector<double> calibrationFractions(const fe::FeTyreParams& p, double depth) {
+    if (!(depth > 0 && depth < 1))
+        throw std::invalid_argument("press depth " + std::to_string(depth) +
+                                    " is not inside (0, 1) of the section height");
+    fe::FeTyreParams deep = p;
+    if (deep.bead_height <= 0) deep.bead_height = 1;  // any: the list with the deeper rows
+    std::vector<double> f;
+    for (double x : calibrationFractions(deep))
+        if (x < depth - 1e-12) f.push_back(x);
+    f.push_back(depth);
+    return f;
+}
+
 std::string feTyreKey(const fe::FeTyreParams& p) {
     const fe::TyreGeometry& g = p.geometry;
     return fmt::format(

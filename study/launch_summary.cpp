@@ -22,6 +22,8 @@ void addEvents(Summary& S, const EventLog& log) {
 void addPeaks(Summary& S, const Peaks& peaks, bool tail_bumper) {
     S["max_nlg_force_N"] = peaks.nlg_force;
     S["max_mlg_force_N"] = peaks.mlg_force;
+    S["max_nlg_force_10ms_N"] = peaks.nlg_force_10ms.peak;
+    S["max_mlg_force_10ms_N"] = peaks.mlg_force_10ms.peak;
     S["max_nlg_stroke_m"] = peaks.nlg_stroke;
     S["max_mlg_stroke_m"] = peaks.mlg_stroke;
     S["release_load_N"] = peaks.holdback_force;

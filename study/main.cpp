@@ -1,5 +1,6 @@
 // The `catapult` command line (interfaces.md). Exit status: 0 success,
 // 2 bad usage or bad input, 1 a run that failed.
+#include <cstdlib>
 #include <unistd.h>
 
 #include <algorithm>
@@ -92,13 +93,14 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
 // tyre is pressed onto the deck and its static load-deflection curve is
 // written as the tyre's <load_point> rows, measured from its inflated radius
 // (load_radius).
-void calibrateTyres(ModelDocument& doc, const ModelSpec& spec, bool quiet) {
+void calibrateTyres(ModelDocument& doc, const ModelSpec& spec, bool quiet, double depth) {
     std::map<std::string, TyreCurve> done;  // the twin main gears share one tyre
     for (std::size_t g = 0; g < spec.gears.size(); ++g) {
         const std::string key = feTyreKey(feTyreParams(spec, g));
         if (!done.count(key)) {
             if (!quiet) std::cerr << "calibrating the " << spec.gears[g].name << " tyre...\n";
-            done[key] = staticCurve(inflatedTyre(spec, g), calibrationFractions(feTyreParams(spec, g)));
+            const fe::FeTyreParams p = feTyreParams(spec, g);
+            done[key] = staticCurve(inflatedTyre(spec, g), depth > 0 ? calibrationFractions(p, depth) : calibrationFractions(p));
         }
         const TyreCurve& c = done[key];
         std::vector<std::string> rows;
@@ -241,10 +243,10 @@ int optimizeCommand(const std::string& file, const std::string& out, int jobs, c
     return ok ? 0 : 1;
 }
 
-int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet, bool pin_only) {
+int calibrateCommand(const std::string& model, const std::string& outfile, bool quiet, bool pin_only, double depth) {
     ModelDocument doc = ModelDocument::load(model);
     const ModelSpec spec = readModel(doc);
-    if (!pin_only) calibrateTyres(doc, spec, quiet);
+    if (!pin_only) calibrateTyres(doc, spec, quiet, depth);
     calibratePin(doc, spec, quiet);
     doc.save(outfile.empty() ? model : outfile);
     return 0;
@@ -289,6 +291,18 @@ int main(int argc, char** argv) {
     calibrate->add_option("-o", outfile, "write to this file instead of editing in place");
     calibrate->add_flag("--quiet", quiet, "print nothing");
     calibrate->add_flag("--pin-only", pin_only, "calibrate only the release element (the tyres' rows stay as they are)");
+    double depth = 0;
+    calibrate
+        ->add_option("--depth", depth,
+                     "the deepest row's press depth as a fraction of the section height, inside (0, 1) (default: 0.68, "
+                     "or 0.90 for a tyre with a bead region)")
+        ->check([](const std::string& v) -> std::string {
+            char* end = nullptr;
+            const double d = std::strtod(v.c_str(), &end);
+            if (end == v.c_str() || *end != '\0' || !(d > 0 && d < 1))
+                return "--depth " + v + " is not inside (0, 1): the press depth is a fraction of the section height";
+            return {};
+        });
 
     std::string study;
     int jobs = 0;
@@ -323,7 +337,7 @@ int main(int argc, char** argv) {
 
     try {
         if (run->parsed()) return runCommand(model, out, sets, fidelity, quiet, vtk);
-        if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet, pin_only);
+        if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet, pin_only, depth);
         if (check->parsed()) {
             if (isOptimizationFile(model)) {
                 const OptimizationStudy st = readOptimization(model);

@@ -53,6 +53,25 @@ std::string nonFinite(const LaunchModel& m, const State& s) {
 
 }  // namespace
 
+void WindowPeak::add(double t, double value) {
+    if (std::isnan(first_)) first_ = t;
+    rows_.emplace_back(t, value);
+    sum_ += value;
+    // The rows in (t - window, t]; the half-row tolerance keeps a row exactly
+    // a window back out despite round-off in the output times.
+    const double eps = 1e-9 * window;
+    while (rows_.front().first <= t - window + eps) {
+        sum_ -= rows_.front().second;
+        rows_.pop_front();
+    }
+    if (t - first_ >= window - eps) peak = std::max(peak, sum_ / double(rows_.size()));
+}
+
+void Peaks::addRow(double t, const Snapshot& r) {
+    nlg_force_10ms.add(t, r.gears[0].normal);
+    mlg_force_10ms.add(t, r.gears[1].normal + r.gears[2].normal);
+}
+
 void Peaks::add(const Snapshot& r) {
     tail_clearance = std::min(tail_clearance, r.tail.clearance);
     tail_force = std::max(tail_force, r.tail.contact.normal);
@@ -101,6 +120,7 @@ void Recorder::record(const State& st) {
     const CatapultReport& c = snap.catapult;
     const AirframeReport& af = snap.airframe;
     peaks_.add(snap);
+    peaks_.addRow(st.getTime(), snap);
     const double e_bal = audit_.drift(st, snap);
     series_.rows.push_back({
         st.getTime(), X.p()[0] - x0_, X.p()[2], v[0], v[2], a[0], pitchAngle(X.R()) * kDeg,

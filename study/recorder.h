@@ -3,6 +3,7 @@
 /// (the columns of interfaces.md and more), the largest values over every
 /// accepted step, and the checks that stop a run gone wrong (a state gone
 /// NaN, a diverged fuselage, a tyre pressed down to its rim).
+#include <deque>
 #include <limits>
 #include <string>
 #include <vector>
@@ -15,6 +16,19 @@
 
 namespace catapult {
 
+/// The largest mean of a signal over any window of `window` seconds of the
+/// rows it is given (a moving average; rows at the output interval).
+struct WindowPeak {
+    explicit WindowPeak(double window) : window(window) {}
+    double window;  ///< s
+    double peak = 0;
+    void add(double t, double value);
+
+private:
+    std::deque<std::pair<double, double>> rows_;
+    double sum_ = 0, first_ = std::numeric_limits<double>::quiet_NaN();
+};
+
 /// Largest values over the run.
 struct Peaks {
     double nlg_force = 0, mlg_force = 0, nlg_stroke = 0, mlg_stroke = 0, holdback_force = 0;
@@ -23,7 +37,16 @@ struct Peaks {
     /// over the section height (GearForce::sectionHeight).
     double nlg_deflection_ratio = 0, mlg_deflection_ratio = 0;
     std::vector<double> section;  ///< per gear, m
+    /// The gears' deck normal forces averaged over 10 ms of the recorded
+    /// rows: the load without the FE tyres' contact chatter (nodes entering
+    /// and leaving the deck, the tyre's own modes at some hundred hertz,
+    /// whose single-row spikes reach a third of the load), which a 10 ms
+    /// mean takes out while it keeps the release peak and the gears' own
+    /// modes (the strut and tyre at about 20 Hz lose under 10 %).
+    WindowPeak nlg_force_10ms{0.010}, mlg_force_10ms{0.010};
     void add(const Snapshot& r);
+    /// A recorded row (every output interval): the windowed peaks.
+    void addRow(double t, const Snapshot& r);
 };
 
 class Recorder {

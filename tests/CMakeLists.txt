@@ -67,6 +67,11 @@ catapult_test_suite(optimize_tests integration
 catapult_test_suite(fe_integration_tests integration
   test_fe_launch.cpp
 )
+# The seed's Table 2 at both fidelities to 3.8 s: slow (full-fidelity
+# launches of minutes), run by scripts/test.sh with the rest; -LE slow skips it.
+catapult_test_suite(table2_fidelity_tests slow
+  test_table2_fidelity.cpp
+)
 catapult_test_suite(cli_tests cli
   test_cli.cpp
 )
@@ -75,6 +80,9 @@ add_dependencies(cli_tests catapult)
 # finds a Python with matplotlib itself).
 add_test(NAME plot_sweep COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/test_plot_sweep.py)
 set_tests_properties(plot_sweep PROPERTIES LABELS cli ENVIRONMENT "CATAPULT_BIN=$<TARGET_FILE:catapult>")
+# scripts/compare_fidelity.py on sweep folders made with the catapult binary.
+add_test(NAME compare_fidelity COMMAND python3 ${PROJECT_SOURCE_DIR}/tests/test_compare_fidelity.py)
+set_tests_properties(compare_fidelity PROPERTIES LABELS cli ENVIRONMENT "CATAPULT_BIN=$<TARGET_FILE:catapult>")
 if(CATAPULT_WITH_MPI AND MPI_CXX_FOUND)
   target_compile_definitions(cli_tests PRIVATE CATAPULT_TEST_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()

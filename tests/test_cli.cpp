@@ -273,17 +273,29 @@ TEST(Cli, BadOverrideWritesNothing) {
 }
 
 TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
-    // Nose tyres a tenth as stiff hold the hook-up but are pressed down to
+    // Nose tyres a thirteenth as stiff hold the hook-up but are pressed down to
     // their rims by the launch bar's pull after release (on the analytic
     // curve: the default model without its calibration rows).
     const fs::path dir = scratch("run_failed");
     const Result r = run("run " + uncalibratedModel() + " --fidelity reduced --quiet --out " + dir.string() +
-                         " --set \"gear[nose]/tyre@stiffness=0.25 MN/m\"");
+                         " --set \"gear[nose]/tyre@stiffness=0.19 MN/m\"");
     EXPECT_EQ(r.status, 1) << r.output;
     EXPECT_NE(r.output.find("gear nose tyre"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("pressed down to its rim"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(" at t = 0.4"), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir));
+}
+
+// A press depth for catapult calibrate outside (0, 1) of the section
+// height: exit 2 naming the option and what is allowed, the model untouched.
+TEST(Cli, CalibrateRefusesAPressDepthOutsideTheSection) {
+    const fs::path out = scratch("depth") / "out.xml";
+    for (const char* depth : {"1.2", "0", "-0.5", "deep"}) {
+        const Result r = run("calibrate " + kModel + " --quiet --depth " + depth + " -o " + out.string());
+        EXPECT_EQ(r.status, 2) << r.output;
+        EXPECT_NE(r.output.find(std::string("--depth ") + depth + " is not inside (0, 1)"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(out)) << depth;
+    }
 }
 
 TEST(Cli, TyreOnItsRimAtHookupIsAnInputError) {

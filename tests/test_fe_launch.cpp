@@ -167,113 +167,56 @@ TEST(FePinLaunch, TheHoldbackReleasesWhenThePinBreaksLaterForATougherPin) {
     EXPECT_LT(times[1], times[2]);
 }
 
-// A 40° launch bar loads the nose gear after the release beyond what its
-// two FE tyres carry: the run stops, naming the tyre, the element, the time,
-// the tyre's load and how far it was pressed (README, known limits).
-TEST(FeLaunch, ASteepBarCrushesTheNoseTyresAndTheRunSaysHowFar) {
-    const ModelSpec spec = loadModel(kModel, {"simulation@fidelity=full", "simulation@t_end=0.45 s", "launch_bar@angle=40 deg"});
+// The seed's aircraft class's own nose tyres, twin 22x6.6-10 at 2.4 MPa (the
+// F/A-18's; the default model's before it fitted 24x7.7-10 tyres for the
+// seed's steep cases), with the default model's rim flanges and bead
+// regions, on the same airframe: the strut longer and the launch bar's
+// pivot higher by the 25.8 mm the wheel's radius is smaller.
+std::vector<std::string> seedClassNoseTyres(const std::string& angle, const std::string& t_end) {
+    return {"simulation@fidelity=full", "simulation@t_end=" + t_end, "launch_bar@angle=" + angle,
+            "gear[nose]/tyre@outer_radius=0.279 m", "gear[nose]/tyre@section_width=0.168 m",
+            "gear[nose]/tyre@pressure=2.4 MPa", "gear[nose]/tyre@mass=15 kg",
+            "gear[nose]/tyre@spin_inertia=0.55 kg*m^2", "gear[nose]@length=1.293 m", "launch_bar@pivot_z=0.75 m"};
+}
+
+// At the seed's steepest bar (50 deg) the nose gear's load after the
+// release (about 680 kN) presses those tyres onto their rims: through the
+// release and the load peak (0.6 s) no element inverts, the tyres bottom
+// (the inside of the tread bears on the rim's flanges) and the run says
+// when, and the books close.
+TEST(FeLaunch, SmallerNoseTyresBottomOnTheirRimsAtASteepBarAndTheRunSaysWhen) {
+    const LaunchResult r = runLaunch(loadModel(kModel, seedClassNoseTyres("50 deg", "0.6 s")));
+    const auto& S = r.summary;
+    std::printf("[ figures  ] 22x6.6-10 at 50 deg: peak nose gear %.1f kN, nose tyres to %.0f %% of their section, "
+                "bottomed %.4f s; release %.4f s; energy residual %.2g\n",
+                *S.at("max_nlg_force_N") / 1e3, 100 * *S.at("max_nlg_tyre_deflection_ratio"),
+                *S.at("nlg_bottomed_time_s"), *S.at("release_time_s"), *S.at("energy_residual"));
+    ASSERT_TRUE(S.at("release_time_s"));
+    EXPECT_GT(*S.at("max_nlg_force_N"), 600e3) << "the seed's 50 deg case: about 680 kN on the reduced model";
+    EXPECT_GT(*S.at("max_nlg_tyre_deflection_ratio"), 0.75) << "pressed past three quarters of the section";
+    EXPECT_GT(*S.at("nlg_bottomed_time_s"), 0.0);
+    EXPECT_LT(*S.at("energy_residual"), 1e-3);
+    std::string told;
+    for (const std::string& e : r.events)
+        if (e.find("nose tyre 1 bottomed on its rim") != std::string::npos) told = e;
+    ASSERT_FALSE(told.empty());
+    std::printf("[ figures  ] %s\n", told.c_str());
+}
+
+// Beyond that the tread is squeezed between the flanges and the deck until a
+// rubber element inverts: the physics is beyond the model, and the run stops
+// naming the tyre, the element, the time, its load and how far it was
+// pressed.
+TEST(FeLaunch, SmallerNoseTyresAreCrushedAtASteepBarAndTheRunSaysHowFar) {
     try {
-        runLaunch(spec);
-        ADD_FAILURE() << "the 40 deg launch ran through";
+        runLaunch(loadModel(kModel, seedClassNoseTyres("50 deg", "0.8 s")));
+        ADD_FAILURE() << "the 50 deg launch on 22x6.6-10 nose tyres ran through";
     } catch (const RunError& e) {
         const std::string m = e.what();
         std::printf("[ figures  ] %s\n", m.c_str());
         for (const char* part : {"gear nose tyre", "rubber element", "inverted", " at t = 0.", "kN on the deck",
                                  "% of its section height", "crushed towards its rim"})
             EXPECT_NE(m.find(part), std::string::npos) << part << " in: " << m;
-    }
-}
-
-// The same steep bar, steeper (50 deg, the seed's steepest case), on FE
-// tyres with their bead regions of a stiffer rubber and the rims' flanges as
-// a contact surface (README: the bead region and the rim's flanges): past
-// the release and the nose gear's load peak (0.6 s) no element inverts, the
-// nose tyres are pressed deeper than the 40 deg run reached before it
-// stopped (68 %), and the books close.
-TEST(FeLaunch, ASteepBarWithBeadRegionsAndFlangesRunsPastTheNoseLoadPeak) {
-    std::vector<std::string> o = {"simulation@fidelity=full", "simulation@t_end=0.6 s", "launch_bar@angle=50 deg"};
-    for (const char* g : {"nose", "main_left", "main_right"}) {
-        o.push_back(std::string("gear[") + g + "]/tyre/fe@bead_height=30 mm");
-        o.push_back(std::string("gear[") + g + "]/tyre/fe@flange_height=20 mm");
-    }
-    const LaunchResult r = runLaunch(loadModel(kModel, o));
-    const auto& S = r.summary;
-    std::printf("[ figures  ] 50 deg: peak nose gear %.1f kN, nose tyres to %.0f %% of their section, bottomed "
-                "%.4f s; release %.4f s; energy residual %.2g\n",
-                *S.at("max_nlg_force_N") / 1e3, 100 * *S.at("max_nlg_tyre_deflection_ratio"),
-                *S.at("nlg_bottomed_time_s"), *S.at("release_time_s"), *S.at("energy_residual"));
-    ASSERT_TRUE(S.at("release_time_s"));
-    EXPECT_GT(*S.at("max_nlg_force_N"), 600e3) << "the seed's 50 deg case: about 640 kN on the reduced model";
-    // Deeper than the 40 deg run on plain tyres reached before its bead element
-    // inverted (68 %); measured 86 %.
-    EXPECT_GT(*S.at("max_nlg_tyre_deflection_ratio"), 0.68);
-    // Measured 2.3e-5, as the default launch's 6.2e-5 order: the rim contact's
-    // springs, damping and rim work are in the books.
-    EXPECT_LT(*S.at("energy_residual"), 1e-4);
-    // A tyre that bottomed says so, and the summary times it.
-    bool told = false;
-    for (const std::string& e : r.events) told = told || e.find("nose tyre 1 bottomed on its rim") != std::string::npos;
-    EXPECT_EQ(told, *S.at("nlg_bottomed_time_s") > 0);
-}
-
-// The full launch (FE tyres, FE pin) against the reduced one whose analytic
-// tyres follow the FE tyres' static curves (what `catapult calibrate`
-// writes) and whose release element follows the FE pin's pull:
-// through the stroke (separation near 2.75 s) and lift-off (3.0 s). The
-// issue's bounds: end speed within 1 %, peak gear loads within 10 %.
-TEST(FeLaunch, FullAndCalibratedReducedAgreeOnEndSpeedAndPeakGearLoads) {
-    const ModelSpec base = loadModel(kModel, {"simulation@t_end=3.1 s"});
-    ModelSpec reduced = base, full = base;
-    reduced.simulation.fidelity = Fidelity::Reduced;
-    full.simulation.fidelity = Fidelity::Full;
-    std::map<std::string, TyreCurve> curves;
-    for (std::size_t g = 0; g < base.gears.size(); ++g) {
-        const std::string key = feTyreKey(feTyreParams(base, g));
-        if (!curves.count(key))
-            curves[key] = staticCurve(inflatedTyre(base, g), calibrationFractions(feTyreParams(base, g)));
-        const TyreCurve& c = curves[key];
-        AnalyticTyreParams& t = reduced.gears[g].tyre;
-        t.outer_radius = c.inflated_radius;
-        t.table_deflection = c.deflection;
-        t.table_load = c.load;
-    }
-    const LaunchResult r = runLaunch(reduced), f = runLaunch(full);
-    for (const char* key : {"end_speed_mps", "max_nlg_force_N", "max_mlg_force_N", "release_time_s", "liftoff_time_s"}) {
-        ASSERT_TRUE(r.summary.at(key).has_value()) << key;
-        ASSERT_TRUE(f.summary.at(key).has_value()) << key;
-        std::printf("[ figures  ] %-16s reduced %12.5g  full %12.5g  (%+.2f %%)\n", key, *r.summary.at(key),
-                    *f.summary.at(key), 100.0 * (*f.summary.at(key) / *r.summary.at(key) - 1.0));
-    }
-    auto near = [&](const char* key, double tolerance) {
-        EXPECT_NEAR(*f.summary.at(key), *r.summary.at(key), tolerance * *r.summary.at(key)) << key;
-    };
-    near("end_speed_mps", 0.01);
-    near("max_nlg_force_N", 0.10);
-    near("max_mlg_force_N", 0.10);
-    // The FE pin in the full launch, the lumped element calibrated from it in
-    // the reduced one: the release follows the same holdback load build-up
-    // (to 1 %), and both lift off within 0.1 s.
-    near("release_time_s", 0.01);
-    EXPECT_NEAR(*f.summary.at("liftoff_time_s"), *r.summary.at("liftoff_time_s"), 0.1);
-    EXPECT_LT(*f.summary.at("energy_residual"), 1e-3) << "the full launch closes its energy books";
-    // In the air each tyre is carried rigidly by its wheel, after its gear's
-    // lift-off, and none comes back near the deck before 3.1 s.
-    auto eventTime = [&](const std::string& what) {
-        for (const std::string& e : f.events)
-            if (e.find(what) != std::string::npos) return std::stod(e);
-        return -1.0;
-    };
-    for (const char* gear : {"nose", "main_left", "main_right"}) {
-        const double liftoff = eventTime(std::string("liftoff ") + gear);
-        ASSERT_GT(liftoff, 0.0) << gear;
-        const double carried = eventTime(std::string(gear) + " tyre 1 carried rigidly");
-        EXPECT_GT(carried, liftoff + 0.02 - 1e-9) << gear << ": 20 ms after its tyres left the deck";
-        EXPECT_LT(carried, 3.1) << gear;
-    }
-    EXPECT_GT(eventTime("nose tyre 2 carried rigidly"), 0.0);
-    for (const std::string& e : f.events) {
-        EXPECT_EQ(e.find("integrated again"), std::string::npos) << e;
-        if (e.find("carried rigidly") != std::string::npos) std::printf("[ figures  ] %s\n", e.c_str());
     }
 }
 

@@ -112,11 +112,14 @@ TEST(ReadModel, DefaultModelMatchesTheReferenceSheet) {
         EXPECT_DOUBLE_EQ(g->tyre.damping, 4e3);
     }
 
-    // Tyres
-    EXPECT_DOUBLE_EQ(n.fe_tyre.mesh_outer_radius, 0.279);
+    // Tyres. The nose tyres are not the sheet's 22x6.6-10 at 2.4 MPa: the
+    // model fits 24x7.7-10 at 2.6 MPa for the loads of the seed's steep
+    // launch bars (its comment and the README say why), on the same airframe
+    // (the strut and the launch bar's pivot by the 25.8 mm the radius grew).
+    EXPECT_DOUBLE_EQ(n.fe_tyre.mesh_outer_radius, 0.3048);
     EXPECT_FALSE(n.tyre.table_load.empty());
-    EXPECT_DOUBLE_EQ(n.tyre.section_width, 0.168);
-    EXPECT_DOUBLE_EQ(n.tyre.pressure, 2.4e6);
+    EXPECT_DOUBLE_EQ(n.tyre.section_width, 0.1956);
+    EXPECT_DOUBLE_EQ(n.tyre.pressure, 2.6e6);
     EXPECT_DOUBLE_EQ(n.tyre.stiffness, 2.5e6);
     EXPECT_DOUBLE_EQ(n.tyre.damping, 3e3);
     EXPECT_DOUBLE_EQ(n.tyre.rolling_resistance, 0.02);
@@ -331,8 +334,8 @@ TEST(ReadModelErrors, UltimateBelowYield) {
 TEST(ReadModelErrors, CrossFieldRules) {
     const std::string base = defaultText();
     {
-        const std::string t = replaced(base, "rim_radius=\"0.127 m\"", "rim_radius=\"0.3 m\"");
-        expectInputError(t, lineOf(t, "rim_radius=\"0.3 m\""), {"<gear name=\"nose\"><tyre> rim_radius 0.3 m is not < outer_radius 0.279 m"});
+        const std::string t = replaced(base, "rim_radius=\"0.127 m\"", "rim_radius=\"0.31 m\"");
+        expectInputError(t, lineOf(t, "rim_radius=\"0.31 m\""), {"<gear name=\"nose\"><tyre> rim_radius 0.31 m is not < outer_radius 0.3048 m"});
     }
     {
         const std::string t = replaced(base, "track_length=\"103 m\"", "track_length=\"80 m\"");
@@ -423,11 +426,11 @@ TEST(ReadModelErrors, IntegerChoiceAndText) {
 namespace catapult {
 namespace {
 
-const char* kNoseTyreEnd = "spin_inertia=\"0.55 kg*m^2\">";
+const char* kNoseTyreEnd = "spin_inertia=\"0.85 kg*m^2\">";
 
 TEST(ReadModel, TyreLoadDeflectionRowsReplaceTheAnalyticCurve) {
     const std::string t = replaced(uncalibratedText(), kNoseTyreEnd,
-                                   "spin_inertia=\"0.55 kg*m^2\">\n"
+                                   "spin_inertia=\"0.85 kg*m^2\">\n"
                                    "      <load_point deflection=\"0 mm\" load=\"0 kN\"/>\n"
                                    "      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
                                    "      <load_point deflection=\"60 mm\" load=\"300 kN\"/>\n"
@@ -444,7 +447,7 @@ TEST(ReadModel, TyreLoadDeflectionRowsReplaceTheAnalyticCurve) {
 
 TEST(ReadModelErrors, TyreLoadDeflectionRules) {
     auto rows = [](const std::string& inner) {
-        return replaced(uncalibratedText(), kNoseTyreEnd, std::string("spin_inertia=\"0.55 kg*m^2\">\n") + inner);
+        return replaced(uncalibratedText(), kNoseTyreEnd, std::string("spin_inertia=\"0.85 kg*m^2\">\n") + inner);
     };
     {
         const std::string t = rows("      <load_point deflection=\"20 mm\" load=\"70 kN\"/>\n"
@@ -491,8 +494,8 @@ TEST(ReadModel, FiniteElementTyresReadTheirMeshAndMaterials) {
 }
 
 TEST(ReadModelErrors, RubberShearModulusMustBePositive) {
-    const std::string t = replaced(defaultText(), "elements_through=\"1\">",
-                                   "elements_through=\"1\">\n        <rubber A=\"0.2 MPa\" B=\"-0.3 MPa\"/>");
+    const std::string t = replaced(defaultText(), "flange_thickness=\"10 mm\">",
+                                   "flange_thickness=\"10 mm\">\n        <rubber A=\"0.2 MPa\" B=\"-0.3 MPa\"/>");
     expectInputError(t, lineOf(t, "<gear name=\"nose\""), {"<tyre><fe><rubber> A + B = -0.1 MPa is not > 0"});
 }
 
@@ -503,13 +506,13 @@ namespace catapult {
 namespace {
 
 TEST(ReadModel, ACalibratedCurveCountsFromItsLoadRadiusWhileTheMeshKeepsTheOuterRadius) {
-    const std::string t = replaced(uncalibratedText(), "spin_inertia=\"0.55 kg*m^2\">",
-                                   "spin_inertia=\"0.55 kg*m^2\" load_radius=\"0.2878 m\">\n"
+    const std::string t = replaced(uncalibratedText(), "spin_inertia=\"0.85 kg*m^2\">",
+                                   "spin_inertia=\"0.85 kg*m^2\" load_radius=\"0.3137 m\">\n"
                                    "      <load_point deflection=\"0 mm\" load=\"0 kN\"/>\n"
                                    "      <load_point deflection=\"50 mm\" load=\"70 kN\"/>\n");
     const ModelSpec m = readModel(ModelDocument::parse(t, "calibrated.xml"));
-    EXPECT_DOUBLE_EQ(m.gear("nose").tyre.outer_radius, 0.2878);  // the analytic tyre's unloaded radius
-    EXPECT_DOUBLE_EQ(m.gear("nose").fe_tyre.mesh_outer_radius, 0.279);  // the FE mesh's, as written
+    EXPECT_DOUBLE_EQ(m.gear("nose").tyre.outer_radius, 0.3137);  // the analytic tyre's unloaded radius
+    EXPECT_DOUBLE_EQ(m.gear("nose").fe_tyre.mesh_outer_radius, 0.3048);  // the FE mesh's, as written
     EXPECT_DOUBLE_EQ(m.gear("main_left").tyre.outer_radius, 0.381);     // no load_radius: unchanged
 }
 
@@ -572,38 +575,41 @@ using test_models::expectInputError;
 using test_models::lineOf;
 using test_models::replaced;
 
-// The nose tyre's <fe> with extra attributes (and children) written in.
+// The nose tyre's <fe> without the model's bead region, bead rubber and rim
+// flanges, with other attributes (and children) written in instead.
 std::string noseFe(const std::string& attributes, const std::string& children = "") {
+    std::string text = replaced(defaultText(), " bead_height=\"30 mm\" flange_height=\"20 mm\" flange_thickness=\"10 mm\">", ">");
+    text = replaced(text, "        <bead_rubber A=\"16 MPa\" B=\"4 MPa\" nu=\"0.49\" density=\"2000 kg/m^3\"/>\n", "");
     const std::string fe = "<fe tread_thickness=\"15 mm\"";
-    std::string text = replaced(defaultText(), fe, "<fe " + attributes + " tread_thickness=\"15 mm\"");
+    text = replaced(text, fe, "<fe " + attributes + " tread_thickness=\"15 mm\"");
     if (!children.empty())
         text = replaced(text, "<fabric E=\"1.5 GPa\"", children + "\n        <fabric E=\"1.5 GPa\"");
     return text;
 }
 
 TEST(ReadModelErrors, RimFlangesMustFitInsideTheTyre) {
-    // Higher than the section less the tread (152 - 15 mm).
-    std::string t = noseFe("flange_height=\"140 mm\"");
-    expectInputError(t, lineOf(t, "flange_height=\"140 mm\""),
-                     {"<gear name=\"nose\"><tyre><fe> flange_height 140 mm", "not below the tread's inside",
+    // Higher than the section less the tread (177.8 - 15 mm).
+    std::string t = noseFe("flange_height=\"165 mm\"");
+    expectInputError(t, lineOf(t, "flange_height=\"165 mm\""),
+                     {"<gear name=\"nose\"><tyre><fe> flange_height 165 mm", "not below the tread's inside",
                       "higher than the tyre's section"});
     // Its rounded top is half its thickness.
     t = noseFe("flange_height=\"4 mm\" flange_thickness=\"10 mm\"");
     expectInputError(t, lineOf(t, "flange_height=\"4 mm\""),
                      {"<fe> flange_height 4 mm", "not above half the flange_thickness"});
-    // Two flanges of 30 mm beside a 117.6 mm rim are wider than the 168 mm section.
+    // Two flanges of 30 mm beside a 136.92 mm rim are wider than the 195.6 mm section.
     t = noseFe("flange_height=\"20 mm\" flange_thickness=\"30 mm\"");
     expectInputError(t, lineOf(t, "flange_thickness=\"30 mm\""),
-                     {"<fe> rim_width 117.6 mm plus two flanges of 30 mm", "the rim contour does not fit inside the tyre"});
+                     {"<fe> rim_width 136.92 mm plus two flanges of 30 mm", "the rim contour does not fit inside the tyre"});
 }
 
 TEST(ReadModelErrors, ABeadRegionWeakerThanTheTreadOrTooHigh) {
     std::string t = noseFe("bead_height=\"30 mm\"", "<bead_rubber A=\"0.5 MPa\" B=\"0.1 MPa\"/>");
     expectInputError(t, lineOf(t, "<bead_rubber"),
                      {"<fe><bead_rubber> A 0.5 MPa and B 0.1 MPa", "weaker than the tread <rubber>'s"});
-    t = noseFe("bead_height=\"80 mm\"");
-    expectInputError(t, lineOf(t, "bead_height=\"80 mm\""),
-                     {"<fe> bead_height 80 mm", "not below half the section height"});
+    t = noseFe("bead_height=\"90 mm\"");
+    expectInputError(t, lineOf(t, "bead_height=\"90 mm\""),
+                     {"<fe> bead_height 90 mm", "not below half the section height"});
 }
 
 TEST(ReadModel, TheBeadRegionAndFlangesReachTheFeTyre) {
@@ -618,9 +624,15 @@ TEST(ReadModel, TheBeadRegionAndFlangesReachTheFeTyre) {
     EXPECT_DOUBLE_EQ(f.bead_rubber.B, 2e6);
     EXPECT_DOUBLE_EQ(f.bead_rubber.nu, 0.49);  // the default
     EXPECT_DOUBLE_EQ(f.bead_rubber.density, 1800);
-    // Absent, the main tyres have neither, and a bead rubber of the defaults.
-    EXPECT_EQ(m.gears[1].fe_tyre.bead_height, 0.0);
+    // The main tyres keep the model's own (40 mm, 20 mm flanges).
+    EXPECT_DOUBLE_EQ(m.gears[1].fe_tyre.bead_height, 0.040);
     EXPECT_DOUBLE_EQ(m.gears[1].fe_tyre.bead_rubber.A, 16e6);
+    // Absent, neither, and a bead rubber of the defaults.
+    const ModelSpec plain = readModel(ModelDocument::parse(noseFe(""), "plain.xml"));
+    EXPECT_EQ(plain.gears[0].fe_tyre.bead_height, 0.0);
+    EXPECT_EQ(plain.gears[0].fe_tyre.flange_height, 0.0);
+    EXPECT_DOUBLE_EQ(plain.gears[0].fe_tyre.bead_rubber.A, 16e6);
+    EXPECT_DOUBLE_EQ(plain.gears[0].fe_tyre.bead_rubber.density, 2000);
 }
 
 }  // namespace

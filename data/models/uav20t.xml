@@ -41,9 +41,9 @@
     <tail_bumper x="-5.5 m" z="-0.6 m" stiffness="5 MN/m" damping="50 kN*s/m" friction="0.4"/>
   </aircraft>
 
-  <!-- Nose gear: two-stage oleo, twin 22x6.6-10 tyres (size S, rest A).
+  <!-- Nose gear: two-stage oleo, twin 24x7.7-10 tyres (A; see the tyre's comment).
        Strut top at x 4.675 m: 15 % of the weight on the nose gear. -->
-  <gear name="nose" x="4.675 m" y="0 m" z="-0.20 m" length="1.293 m" rake="0 deg"
+  <gear name="nose" x="4.675 m" y="0 m" z="-0.20 m" length="1.267 m" rake="0 deg"
         unsprung_mass="60 kg" wheels="2" wheel_spacing="0.25 m">
     <oleo piston_area="0.0113 m^2" stroke="0.45 m" p0="0.90 MPa" V0="3.0 L"
           p0_high="12.0 MPa" V0_high="2.2 L" gamma="1.1"
@@ -52,39 +52,67 @@
           return_hydraulic_area="0.004 m^2" return_area_compression="0 m^2" return_area_extension="1.2e-4 m^2"
           Cd_return_compression="0.7" Cd_return_extension="0.7"
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="65 kN*s/m"/>
-    <tyre outer_radius="0.279 m" rim_radius="0.127 m" section_width="0.168 m" pressure="2.4 MPa"
+    <!-- The tyres are sized for the seed's steepest case (A). The seed's aircraft class flies twin
+         22x6.6-10 nose tyres (the F/A-18's, 2.4 MPa); the loads of the seed's cases on them, two tyres
+         (reduced model): 369 kN at a 35 deg launch bar, 458 kN at 40, 552 kN at 45, 643 kN at 50, that is
+         2.5 to 4.4 times the load each carries at its rated deflection (73 kN at 32 % of its section
+         height, FE), where a tyre is rated for its static load at about a third of its section height and
+         bottoms near three times that load. Pressed so far the FE 22x6.6-10 bottoms on its rims at
+         80-86 % of its section height and its tread, squeezed between flange and deck, is crushed
+         (a rubber element inverts at 0.68 s at 50 deg). A designer would fit the next size up: 24x7.7-10
+         (the name is the size: 24 in outside, 7.7 in wide, on a 10 in rim) at 2.6 MPa, about 1.43 times
+         the 22x6.6-10's load at the same deflection by Raymer's W = 2.3*P*sqrt(w*d)*delta; the FE tyre
+         carries 104 kN at 32 %, so the seed's cases put 1.8 (35 deg) to 3.3 (50 deg) times that on each,
+         and at 50 deg the tyres are pressed to 71 % of their section height, short of bottoming. The
+         strut is shortened and the launch bar's pivot lowered (pivot_z) by the 25.8 mm the wheel's
+         radius grew: the same airframe and bar at the same height over the deck. -->
+    <tyre outer_radius="0.3048 m" rim_radius="0.127 m" section_width="0.1956 m" pressure="2.6 MPa"
           stiffness="2.5 MN/m" stiffening_deflection="0.05 m" damping="3 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="15 kg" spin_inertia="0.55 kg*m^2" load_radius="0.28555 m">
-      <!-- The reduced model's tyre is the FE tyre's image: its static load-deflection curve, pressed on the
-           flat deck from the inflated radius load_radius to 68 % of the section height, written by
-           `catapult calibrate` (stiffness, stiffening_deflection: the analytic curve, used without rows). -->
+          rolling_resistance="0.02" friction="0.8" mass="19 kg" spin_inertia="0.85 kg*m^2" load_radius="0.31367 m">
       <load_point deflection="0.00 mm" load="0.000 kN"/>
-      <load_point deflection="4.56 mm" load="1.855 kN"/>
-      <load_point deflection="9.12 mm" load="6.767 kN"/>
-      <load_point deflection="15.20 mm" load="14.778 kN"/>
-      <load_point deflection="22.80 mm" load="25.642 kN"/>
-      <load_point deflection="30.40 mm" load="38.375 kN"/>
-      <load_point deflection="39.52 mm" load="55.300 kN"/>
-      <load_point deflection="48.64 mm" load="73.188 kN"/>
-      <load_point deflection="57.76 mm" load="92.533 kN"/>
-      <load_point deflection="66.88 mm" load="112.546 kN"/>
-      <load_point deflection="76.00 mm" load="134.891 kN"/>
-      <load_point deflection="85.12 mm" load="158.227 kN"/>
-      <load_point deflection="94.24 mm" load="182.607 kN"/>
-      <load_point deflection="103.36 mm" load="206.869 kN"/>
-      <!-- The FE tyre (full fidelity), A: 7.1 kg of rubber and fabric, 0.40 kg*m^2 of the 0.55 about the axle.
-           The beads (bead wire, filler and the lower sidewall over them) are twice the sidewall's thickness:
-           with 8 mm beads the sidewall rolled over the bead and crushed it at 62 % of the section height.
-           Rubber hysteresis as stiffness-proportional damping, beta 2 us (A): 8 % of critical in the highest
-           resolved mode, under 0.1 % in the tyre's first modes (rubber's own loss, tan delta 0.1-0.2, is
-           more): without it, bead elements rolling at 30-50 m/s were crushed. -->
-      <fe tread_thickness="15 mm" carcass_thickness="8 mm" bead_thickness="16 mm" rubber_damping="2e-6 s"
-          elements_around="72" elements_across="16" elements_through="1">
-        <!-- The cord plies as one isotropic membrane (A): E chosen so that the load at rated deflection (32 % of
-             the section height) is within 15 % of Raymer's W = 2.3*P*sqrt(w*d)*delta (tests/fe/test_tyre_relation):
-             0.88 of it at 1.5 GPa (0.79 at 1 GPa), 2.3 % growth on inflation. At E*t = 3.75 MN/m (1.00 of it)
+      <load_point deflection="5.33 mm" load="2.888 kN"/>
+      <load_point deflection="10.67 mm" load="9.986 kN"/>
+      <load_point deflection="17.78 mm" load="21.479 kN"/>
+      <load_point deflection="26.67 mm" load="37.099 kN"/>
+      <load_point deflection="35.56 mm" load="54.650 kN"/>
+      <load_point deflection="46.23 mm" load="78.936 kN"/>
+      <load_point deflection="56.90 mm" load="104.217 kN"/>
+      <load_point deflection="67.56 mm" load="131.837 kN"/>
+      <load_point deflection="78.23 mm" load="161.097 kN"/>
+      <load_point deflection="88.90 mm" load="191.925 kN"/>
+      <load_point deflection="99.57 mm" load="228.241 kN"/>
+      <load_point deflection="110.24 mm" load="263.094 kN"/>
+      <load_point deflection="120.90 mm" load="300.952 kN"/>
+      <load_point deflection="135.13 mm" load="351.505 kN"/>
+      <load_point deflection="149.35 mm" load="404.077 kN"/>
+      <load_point deflection="160.02 mm" load="451.700 kN"/>
+      <!-- The reduced model's tyre is the FE tyre's image: its static load-deflection curve, pressed on the
+           flat deck from the inflated radius load_radius to 90 % of the section height (through the
+           bottoming on the rim, with the bead regions and flanges below), written by
+           `catapult calibrate` (stiffness, stiffening_deflection: the analytic curve, used without rows). -->
+      <!-- The FE tyre (full fidelity), A. The beads (bead wire, filler and the lower sidewall over them) are
+           twice the sidewall's thickness: with 8 mm beads the sidewall rolled over the bead and crushed it
+           at 62 % of the section height.
+           Rubber hysteresis as stiffness-proportional damping, beta 4 us (A): 16 % of critical in the highest
+           resolved mode, under 0.2 % in the tyre's first modes (rubber's own loss, tan delta 0.1-0.2, is
+           more). At 2 us, with the bead regions, the sidewall's widest elements of a nose tyre rolling
+           under 115-150 kN were crushed near 50 m/s (at 2.1 s of the 35 deg launch); without damping, bead
+           elements rolling at 30-50 m/s were crushed.
+           The rim (A): flanges 20 mm high and 10 mm thick, their tops fully rounded, bear on the rubber's
+           inner and outer surfaces; the bead region (bead bundle, apex, chafer: the rubber elements within
+           30 mm of the seat) is 20 times as stiff as the tread rubber. Without it the sidewall rolls over
+           the bead's corner held on the seat and shears the bead element flat (inverted near 68-75 % of
+           the section height); with it the tyre pressed statically to 90 % carries a load rising through
+           the bottoming (tests/fe/test_tyre_deep_press.cpp). -->
+      <fe tread_thickness="15 mm" carcass_thickness="8 mm" bead_thickness="16 mm" rubber_damping="4e-6 s"
+          elements_around="72" elements_across="16" elements_through="1"
+          bead_height="30 mm" flange_height="20 mm" flange_thickness="10 mm">
+        <!-- The cord plies as one isotropic membrane (A): E chosen (on the 22x6.6-10) so that the load at
+             rated deflection (32 % of the section height) is within 15 % of Raymer's relation
+             (tests/fe/test_tyre_relation): 0.88 of it at 1.5 GPa (0.79 at 1 GPa). At E*t = 3.75 MN/m
              the shoulder elements of a nose tyre rolling under 150 kN were crushed near 55 m/s. -->
         <fabric E="1.5 GPa" nu="0.3" thickness="1.5 mm" density="1200 kg/m^3"/>
+        <bead_rubber A="16 MPa" B="4 MPa" nu="0.49" density="2000 kg/m^3"/>
       </fe>
     </tyre>
   </gear>
@@ -102,29 +130,35 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2" load_radius="0.39967 m">
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2" load_radius="0.39928 m">
       <load_point deflection="0.00 mm" load="0.000 kN"/>
-      <load_point deflection="5.91 mm" load="4.614 kN"/>
-      <load_point deflection="11.82 mm" load="13.017 kN"/>
-      <load_point deflection="19.70 mm" load="26.802 kN"/>
-      <load_point deflection="29.55 mm" load="47.826 kN"/>
-      <load_point deflection="39.40 mm" load="69.910 kN"/>
-      <load_point deflection="51.22 mm" load="100.000 kN"/>
-      <load_point deflection="63.04 mm" load="132.092 kN"/>
-      <load_point deflection="74.86 mm" load="167.683 kN"/>
-      <load_point deflection="86.68 mm" load="205.162 kN"/>
-      <load_point deflection="98.50 mm" load="244.785 kN"/>
-      <load_point deflection="110.32 mm" load="286.745 kN"/>
-      <load_point deflection="122.14 mm" load="329.451 kN"/>
-      <load_point deflection="133.96 mm" load="368.810 kN"/>
-      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping as the nose
-           tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
+      <load_point deflection="5.91 mm" load="4.995 kN"/>
+      <load_point deflection="11.82 mm" load="13.854 kN"/>
+      <load_point deflection="19.70 mm" load="28.075 kN"/>
+      <load_point deflection="29.55 mm" load="49.875 kN"/>
+      <load_point deflection="39.40 mm" load="72.724 kN"/>
+      <load_point deflection="51.22 mm" load="103.945 kN"/>
+      <load_point deflection="63.04 mm" load="137.540 kN"/>
+      <load_point deflection="74.86 mm" load="175.211 kN"/>
+      <load_point deflection="86.68 mm" load="214.590 kN"/>
+      <load_point deflection="98.50 mm" load="257.564 kN"/>
+      <load_point deflection="110.32 mm" load="301.707 kN"/>
+      <load_point deflection="122.14 mm" load="348.148 kN"/>
+      <load_point deflection="133.96 mm" load="394.019 kN"/>
+      <load_point deflection="149.72 mm" load="449.300 kN"/>
+      <load_point deflection="165.48 mm" load="511.813 kN"/>
+      <load_point deflection="177.30 mm" load="559.169 kN"/>
+      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping and rim
+           flanges as the nose tyre's; its bead region 40 mm high (at 30 mm a bead element of the main tyre
+           pressed statically in small steps inverted at 80 % of the section height, 533 kN). 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
            the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
-      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="2e-6 s"
-          elements_around="72" elements_across="24" elements_through="1">
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="4e-6 s"
+          elements_around="72" elements_across="24" elements_through="1"
+          bead_height="40 mm" flange_height="20 mm" flange_thickness="10 mm">
         <!-- The cord plies (A), chosen as the nose tyre's: 0.90 of Raymer's load at rated deflection at 2.5 GPa
              (0.68 at 1 GPa, where the tyre grew 9 % on inflation; 4.9 % now). -->
         <fabric E="2.5 GPa" nu="0.3" thickness="1.5 mm" density="1200 kg/m^3"/>
+        <bead_rubber A="16 MPa" B="4 MPa" nu="0.49" density="2000 kg/m^3"/>
       </fe>
     </tyre>
   </gear>
@@ -138,36 +172,42 @@
           friction_coefficient="0.10" stop_stiffness="50 MN/m" stop_damping="90 kN*s/m"/>
     <tyre outer_radius="0.381 m" rim_radius="0.184 m" section_width="0.292 m" pressure="2.1 MPa"
           stiffness="1.6 MN/m" stiffening_deflection="0.10 m" damping="4 kN*s/m"
-          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2" load_radius="0.39967 m">
+          rolling_resistance="0.02" friction="0.8" mass="45 kg" spin_inertia="2.6 kg*m^2" load_radius="0.39928 m">
       <load_point deflection="0.00 mm" load="0.000 kN"/>
-      <load_point deflection="5.91 mm" load="4.614 kN"/>
-      <load_point deflection="11.82 mm" load="13.017 kN"/>
-      <load_point deflection="19.70 mm" load="26.802 kN"/>
-      <load_point deflection="29.55 mm" load="47.826 kN"/>
-      <load_point deflection="39.40 mm" load="69.910 kN"/>
-      <load_point deflection="51.22 mm" load="100.000 kN"/>
-      <load_point deflection="63.04 mm" load="132.092 kN"/>
-      <load_point deflection="74.86 mm" load="167.683 kN"/>
-      <load_point deflection="86.68 mm" load="205.162 kN"/>
-      <load_point deflection="98.50 mm" load="244.785 kN"/>
-      <load_point deflection="110.32 mm" load="286.745 kN"/>
-      <load_point deflection="122.14 mm" load="329.451 kN"/>
-      <load_point deflection="133.96 mm" load="368.810 kN"/>
-      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping as the nose
-           tyre's. 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
+      <load_point deflection="5.91 mm" load="4.995 kN"/>
+      <load_point deflection="11.82 mm" load="13.854 kN"/>
+      <load_point deflection="19.70 mm" load="28.075 kN"/>
+      <load_point deflection="29.55 mm" load="49.875 kN"/>
+      <load_point deflection="39.40 mm" load="72.724 kN"/>
+      <load_point deflection="51.22 mm" load="103.945 kN"/>
+      <load_point deflection="63.04 mm" load="137.540 kN"/>
+      <load_point deflection="74.86 mm" load="175.211 kN"/>
+      <load_point deflection="86.68 mm" load="214.590 kN"/>
+      <load_point deflection="98.50 mm" load="257.564 kN"/>
+      <load_point deflection="110.32 mm" load="301.707 kN"/>
+      <load_point deflection="122.14 mm" load="348.148 kN"/>
+      <load_point deflection="133.96 mm" load="394.019 kN"/>
+      <load_point deflection="149.72 mm" load="449.300 kN"/>
+      <load_point deflection="165.48 mm" load="511.813 kN"/>
+      <load_point deflection="177.30 mm" load="559.169 kN"/>
+      <!-- The FE tyre, A: 19.5 kg of rubber and fabric, 2.15 kg*m^2 of the 2.6 about the axle; damping and rim
+           flanges as the nose tyre's; its bead region 40 mm high (at 30 mm a bead element of the main tyre
+           pressed statically in small steps inverted at 80 % of the section height, 533 kN). 24 elements across: about 25 mm along the section, as the nose tyre's 16 (at 16 across, 37 mm,
            the bead elements of a main tyre rolling under 170 kN were crushed near 40 m/s). -->
-      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="2e-6 s"
-          elements_around="72" elements_across="24" elements_through="1">
+      <fe tread_thickness="20 mm" carcass_thickness="10 mm" bead_thickness="20 mm" rubber_damping="4e-6 s"
+          elements_around="72" elements_across="24" elements_through="1"
+          bead_height="40 mm" flange_height="20 mm" flange_thickness="10 mm">
         <!-- The cord plies (A), chosen as the nose tyre's: 0.90 of Raymer's load at rated deflection at 2.5 GPa
              (0.68 at 1 GPa, where the tyre grew 9 % on inflation; 4.9 % now). -->
         <fabric E="2.5 GPa" nu="0.3" thickness="1.5 mm" density="1200 kg/m^3"/>
+        <bead_rubber A="16 MPa" B="4 MPa" nu="0.49" density="2000 kg/m^3"/>
       </fe>
     </tyre>
   </gear>
 
   <!-- Launch bar pinned to the nose strut cylinder (its pull goes through the oleo); the angle is the bar's angle to the
        deck in the tensioned hook-up (S: seed paper, 35 deg; studies 35-50 deg). -->
-  <launch_bar angle="35 deg" length="0.90 m" mass="40 kg" pivot_x="0.25 m" pivot_z="0.75 m"/>
+  <launch_bar angle="35 deg" length="0.90 m" mass="40 kg" pivot_x="0.25 m" pivot_z="0.724 m"/>
 
   <!-- Holdback: nose gear fitting to a deck anchor; the release element is the necked
        breaking pin, steel by default (yield S: seed; rest A). The seed's Table 1 material is

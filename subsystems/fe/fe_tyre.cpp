@@ -174,7 +174,7 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     c.damping_ratio = p.contact_damping;
     c.friction = p.friction;
     c.poisson_ratio = p.rubber.nu;
-    contact_.emplace(mesh_.tread_nodes, x_, c);
+    contact_.emplace(mesh_.deck_nodes, x_, c);
     if (p.flange_height > 0) rim_contact_.emplace(tyreRimContact(mesh_, rimContour(p, dt_)));
     evaluateForces(dt_);
 
@@ -595,7 +595,7 @@ Wrench FeTyre::carry(double H, const RigidMotion& m1) {
 
 double FeTyre::deckClearance() const {
     double gap = std::numeric_limits<double>::infinity();
-    for (int i : mesh_.tread_nodes) gap = std::min(gap, x_[i].z() - p_.deck.height(x_[i].x()));
+    for (int i : mesh_.deck_nodes) gap = std::min(gap, x_[i].z() - p_.deck.height(x_[i].x()));
     return gap;
 }
 
@@ -660,7 +660,7 @@ void FeTyre::inflate() {
 double FeTyre::pressTo(double height, double speed) {
     // Clear of the deck: move rigidly down to 1 mm above it first.
     double gap = std::numeric_limits<double>::infinity();
-    for (int i : mesh_.tread_nodes) gap = std::min(gap, x_[i].z() - p_.deck.height(x_[i].x()));
+    for (int i : mesh_.deck_nodes) gap = std::min(gap, x_[i].z() - p_.deck.height(x_[i].x()));
     const double free_drop = std::min(gap - 1e-3, rim_.p.z() - height);
     if (free_drop > 0) {
         RigidMotion down = rim_;

@@ -259,6 +259,7 @@ TyreMesh generateTyreMesh(const TyreGeometry& g) {
             for (int j = 0; j <= Nt; ++j) {
                 if (i == 0 || i == Ns) m.rim_nodes.push_back(m.node(k, i, j));
                 if (j == Nt && inTread(i)) m.tread_nodes.push_back(m.node(k, i, j));
+                if (j == Nt && i > 0 && i < Ns) m.deck_nodes.push_back(m.node(k, i, j));
             }
 
     for (std::size_t e = 0; e < m.hexahedra.size(); ++e) {

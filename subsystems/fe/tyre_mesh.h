@@ -194,6 +194,11 @@ struct TyreMesh {
     /// above the outer contour's widest point): the candidates for deck
     /// contact. Ascending.
     std::vector<int> tread_nodes;
+    /// Outer-surface nodes off the bead faces (tread, shoulders and sidewalls):
+    /// the candidates for deck contact. A tyre pressed past about two thirds
+    /// of its section height folds its sidewalls onto the deck below the
+    /// tread band; they bear on it there. Ascending.
+    std::vector<int> deck_nodes;
 
     /// Index of node (k around, i across, j through); k is taken modulo N_θ.
     int node(int k, int i, int j) const;

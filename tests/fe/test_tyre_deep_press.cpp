@@ -1,11 +1,11 @@
 // Verification: the default model's FE tyres pressed statically far past
 // their rated deflection, with their bead regions (bead bundle, apex) of a
 // stiffer rubber and the rim's flanges as a contact surface
-// (subsystems/fe/rim_contact.h). Without them the sidewall rolls over the
-// bead's outer corner, held on the seat, and shears the bead element flat:
-// the nose tyre's inverts near 72 % of its section height (223 kN), finer
-// meshes sooner. With them the load keeps rising to 90 % of the section
-// height and no element inverts.
+// (subsystems/fe/rim_contact.h), as the model has them. Without them the
+// sidewall rolls over the bead's outer corner, held on the seat, and shears
+// the bead element flat: a 22x6.6-10 nose tyre's inverted near 72 % of its
+// section height (223 kN), finer meshes sooner. With them the load keeps
+// rising to 90 % of the section height and no element inverts.
 #include <algorithm>
 #include <cstdio>
 #include <string>
@@ -23,9 +23,9 @@ const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav2
 
 // Loads at 30, 40, …, 90 % of the section height, pressed in turn.
 std::vector<double> deepPress(const std::string& gear_name, std::size_t gear) {
-    const std::string fe = "gear[" + gear_name + "]/tyre/fe@";
-    const ModelSpec spec =
-        loadModel(kModel, {fe + "bead_height=30 mm", fe + "flange_height=20 mm", fe + "flange_thickness=10 mm"});
+    const ModelSpec spec = loadModel(kModel, {});
+    EXPECT_GT(spec.gears[gear].fe_tyre.bead_height, 0.0) << gear_name << ": the model's tyre has a bead region";
+    EXPECT_GT(spec.gears[gear].fe_tyre.flange_height, 0.0) << gear_name << ": and rim flanges";
     fe::FeTyre t = inflatedTyre(spec, gear);
     const fe::TyreGeometry& g = t.params().geometry;
     const double section = g.outer_radius - g.rim_radius;
@@ -52,28 +52,39 @@ void expectRisingLoad(const std::vector<double>& loads, const char* gear) {
 }
 
 TEST(TyreDeepPress, CalibrationPressesATyreWithABeadRegionTo90Percent) {
-    // catapult calibrate's rows: to 68 % of the section height for the
-    // default tyres (their bead elements invert near 75 %), to 90 % for a
-    // tyre with a bead region, which the presses below show carries it.
+    // catapult calibrate's rows: to 68 % of the section height for a tyre
+    // without a bead region (its bead elements invert near 75 %), to 90 % for
+    // one with it (the default model's), which the presses below show carries it.
     ModelSpec spec = loadModel(kModel, {});
-    const std::vector<double>& plain = calibrationFractions(feTyreParams(spec, 0));
-    spec.gears[0].fe_tyre.bead_height = 0.03;
     const std::vector<double>& deep = calibrationFractions(feTyreParams(spec, 0));
+    spec.gears[0].fe_tyre.bead_height = 0;
+    const std::vector<double>& plain = calibrationFractions(feTyreParams(spec, 0));
     EXPECT_DOUBLE_EQ(plain.back(), 0.68);
     EXPECT_DOUBLE_EQ(deep.back(), 0.90);
     EXPECT_TRUE(std::equal(plain.begin(), plain.end(), deep.begin())) << "the same rows, then deeper ones";
     EXPECT_EQ(deep.size(), plain.size() + 3);
+    // catapult calibrate --depth: the same rows to the depth asked for.
+    const std::vector<double> to80 = calibrationFractions(feTyreParams(spec, 0), 0.80);
+    ASSERT_EQ(to80.size(), plain.size() + 2);
+    EXPECT_TRUE(std::equal(plain.begin(), plain.end(), to80.begin()));
+    EXPECT_DOUBLE_EQ(to80[plain.size()], 0.76);
+    EXPECT_DOUBLE_EQ(to80.back(), 0.80);
+    const std::vector<double> to50 = calibrationFractions(feTyreParams(spec, 0), 0.50);
+    EXPECT_DOUBLE_EQ(to50.back(), 0.50);
+    EXPECT_EQ(std::count(to50.begin(), to50.end(), 0.50), 1) << "0.50 is a standard row: once";
+    for (double bad : {0.0, 1.0, -0.1, 1.5})
+        EXPECT_THROW(calibrationFractions(feTyreParams(spec, 0), bad), std::invalid_argument) << bad;
 }
 
 TEST(TyreDeepPress, TheNoseTyreCarriesARisingLoadTo90PercentOfItsSection) {
-    // Measured: 71.7, 101.9, 138.7, 179.1, 220.3, 266.7, 335.7 kN (det F 0.25
-    // at 90 %, the flange tops then carrying 12.5 kN through the tread).
+    // Measured (24x7.7-10, 2.6 MPa): 95.7, 136.2, 183.7, 238.8, 295.3, 353.0,
+    // 415.3 kN (det F 0.25 at 90 %; its inner tread stays off the flange tops).
     expectRisingLoad(deepPress("nose", 0), "nose");
 }
 
 TEST(TyreDeepPress, TheMainTyreCarriesARisingLoadTo90PercentOfItsSection) {
-    // Measured: 125.7, 179.3, 241.7, 310.1, 378.1, 440.8, 506.3 kN (det F
-    // 0.08 at 90 %, in a bead element).
+    // Measured (40 mm bead region): 126.5, 180.8, 244.4, 314.2, 386.0, 450.4,
+    // 522.5 kN (det F 0.15 at 90 %).
     expectRisingLoad(deepPress("main_left", 1), "main");
 }
 

@@ -521,6 +521,27 @@ TEST(TyreMeshNodeSets, TreadNodesAreTheOutermostBand) {
     }
 }
 
+// The deck contact's candidates: every outer-surface node but the bead faces'
+// (held on the rim seat), so that a tyre pressed so far that its sidewalls
+// fold onto the deck bears on it there too; the tread band is among them.
+TEST(TyreMeshNodeSets, DeckNodesAreTheOuterSurfaceOffTheBeadFaces) {
+    for (const TyreGeometry& base : {noseTyre(), mainTyre()}) {
+        const TyreMesh m = generateTyreMesh(withCounts(base, 36, 16, 2));
+        EXPECT_TRUE(std::is_sorted(m.deck_nodes.begin(), m.deck_nodes.end()));
+        const std::set<int> deck(m.deck_nodes.begin(), m.deck_nodes.end());
+        const std::set<int> rim(m.rim_nodes.begin(), m.rim_nodes.end());
+        EXPECT_EQ(m.deck_nodes.size(), std::size_t((m.across - 1) * m.around));
+        for (int k = 0; k < m.around; ++k)
+            for (int i = 0; i <= m.across; ++i)
+                for (int j = 0; j <= m.through; ++j) {
+                    const int n = m.node(k, i, j);
+                    EXPECT_EQ(deck.count(n) == 1, j == m.through && !rim.count(n)) << k << " " << i << " " << j;
+                }
+        for (int n : m.tread_nodes) EXPECT_TRUE(deck.count(n)) << n;
+        EXPECT_GT(m.deck_nodes.size(), m.tread_nodes.size());
+    }
+}
+
 TEST(TyreMeshNodeSets, TreadElementsAreOnTheCrownSidewallElementsReachTheBeads) {
     const TyreMesh m = generateTyreMesh(withCounts(mainTyre(), 20, 14, 2));
     const TyreSection s = tyreSection(mainTyre());
