@@ -41,8 +41,10 @@ TEST(FeCoupling, HalvingTheMacroStepChangesThePeakNoseLoadByLessThanOnePercent) 
     EXPECT_LT(*b.summary.at("energy_residual"), 1e-3);
 }
 
-// A model whose nose tyre rows are not its FE tyre's (30 % stiffer than
-// the FE tyre, as if the tyre had been edited after `catapult calibrate`):
+// A model whose nose tyre rows are not its FE tyre's (those of a softer
+// tyre: the 22x6.6-10's near its hook-up load times 1.3, where the default
+// model's 24x7.7-10 carries about twice that; as if the tyre had been edited
+// after `catapult calibrate`):
 // the full run notices at the hook-up, calibrates from the FE tyre, solves
 // the hook-up again and says so; its FE tyres then carry what the hook-up
 // solved for, so the aircraft starts at rest.
@@ -50,7 +52,7 @@ TEST(FeHookup, RowsThatDoNotDescribeTheFeTyreAreReplacedByACalibrationAndTheRunS
     ModelDocument doc = ModelDocument::load(kModel);
     doc.set("simulation@fidelity", "full");
     doc.set("simulation@t_end", "2 ms");
-    // The FE nose tyre's own curve near its hook-up load, times 1.3.
+    // The 22x6.6-10 FE tyre's curve near its hook-up load, times 1.3.
     doc.setRows("gear[nose]/tyre", "load_point",
                 {"deflection=\"0 mm\" load=\"0 kN\"", "deflection=\"22.8 mm\" load=\"29.3 kN\"",
                  "deflection=\"39.5 mm\" load=\"63.7 kN\"", "deflection=\"57.8 mm\" load=\"107.6 kN\"",

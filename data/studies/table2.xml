@@ -6,10 +6,9 @@
   extension and take-off); so do these. Run with
     catapult sweep data/studies/table2.xml  (option: jobs N)
   and plot with scripts/plot.py results/table2.
-  Reduced fidelity: at full fidelity (option fidelity full) only the 35 deg case runs through; from
-  40 deg on the nose gear's load after the release (458 kN at 40 deg, 643 kN at 50 deg in the
-  reduced model, on two 22x6.6-10 tyres) crushes the FE nose tyres, and the run stops with a rubber
-  element inverted at 0.38-0.41 s (recorded as a failed case).
+  Reduced fidelity by default; all twelve cases also run at full fidelity (option fidelity full,
+  about 20 minutes on two cores), and scripts/compare_fidelity.py sets the two sweeps side by side
+  (README: Table 2 at both fidelities).
 -->
 <study model="../models/uav20t.xml" fidelity="reduced">
   <set path="simulation@t_end" value="3.8 s"/>
