@@ -1,5 +1,7 @@
 #include "study/launch.h"
 
+#include "subsystems/fe/simd_target.h"
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -186,6 +188,8 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     m.system.realize(sf, Stage::Acceleration);
     LaunchResult res;
     res.fidelity = full ? "full" : "reduced";
+    res.cpu = fe::cpuModel();
+    res.simd_target = fe::simdTarget();
     res.summary = summarise({m, hook, log, rec, audit.books(sf, snapshot(m, sf)), audit.startBalance(),
                              setup.tyres.get(), pin ? &*pin : nullptr, sf.getTime(), integ.getNumStepsTaken(),
                              integ.getNumRealizations()});

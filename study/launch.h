@@ -25,6 +25,8 @@ struct LaunchResult {
     /// Summary values by key (std::nullopt: did not happen); see interfaces.md.
     std::map<std::string, std::optional<double>> summary;
     std::string fidelity;
+    std::string cpu;                            ///< the processor it ran on (fe::cpuModel)
+    std::string simd_target;                    ///< the FE kernels' instruction set (fe::simdTarget)
     std::vector<std::string> events;            ///< "t name" in order of occurrence
 };
 

@@ -34,6 +34,8 @@ std::string summaryJson(const LaunchResult& r) {
         put(k, it == r.summary.end() ? std::nullopt : it->second);
     }
     j["fidelity"] = r.fidelity;
+    j["cpu"] = r.cpu;
+    j["simd_target"] = r.simd_target;
     const auto w = r.summary.find("wall_time_s");
     put("wall_time_s", w == r.summary.end() ? std::nullopt : w->second);
     for (const auto& [k, v] : r.summary)

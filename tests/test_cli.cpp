@@ -326,6 +326,22 @@ TEST(Cli, ShortRunWritesTheRunFolder) {
     EXPECT_EQ(csv.rfind("t_s,x_m,h_m,vx_mps,vz_mps,ax_mps2,pitch_deg", 0), 0u);
     const std::string model = readFile((dir / "model.xml").string());
     EXPECT_NE(model.find("t_end=\"0.3s\""), std::string::npos) << "model.xml holds the overrides";
+    // The summary names the machine and the FE kernels' instruction set,
+    // which this program was compiled for as the library was.
+    std::ifstream sj(dir / "summary.json");
+    const nlohmann::json j = nlohmann::json::parse(sj);
+    ASSERT_TRUE(j.contains("cpu") && j["cpu"].is_string());
+    EXPECT_FALSE(j["cpu"].get<std::string>().empty());
+    ASSERT_TRUE(j.contains("simd_target") && j["simd_target"].is_string());
+#if defined(__AVX512F__)
+    EXPECT_EQ(j["simd_target"], "AVX-512");
+#elif defined(__AVX2__)
+    EXPECT_EQ(j["simd_target"], "AVX2");
+#elif defined(__ARM_NEON)
+    EXPECT_EQ(j["simd_target"], "NEON");
+#else
+    EXPECT_NE(j["simd_target"], "");
+#endif
 }
 
 }  // namespace

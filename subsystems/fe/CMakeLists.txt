@@ -10,6 +10,7 @@ add_library(fe STATIC
   membrane.cpp
   pin_mesh.cpp
   rim_contact.cpp
+  simd_target.cpp
   plastic_hex8.cpp
   mooney_rivlin.cpp
   tyre_mesh.cpp
