@@ -40,7 +40,7 @@ struct Peaks {
     /// The gears' deck normal forces averaged over 10 ms of the recorded
     /// rows: the load without the FE tyres' contact chatter (nodes entering
     /// and leaving the deck, the tyre's own modes at some hundred hertz,
-    /// whose single-row spikes reach a third of the load), which a 10 ms
+    /// whose single-row spikes reach half the load), which a 10 ms
     /// mean takes out while it keeps the release peak and the gears' own
     /// modes (the strut and tyre at about 20 Hz lose under 10 %).
     WindowPeak nlg_force_10ms{0.010}, mlg_force_10ms{0.010};

@@ -59,7 +59,7 @@ void expectAgreement(const Both& b, const char* label) {
     near("end_speed_mps", 0.01);
     EXPECT_NEAR(key(r, "release_time_s"), key(f, "release_time_s"), 2e-3) << label;
     // The gears' deck loads over 10 ms: the FE tyres' deck contact chatters
-    // (single 1 ms rows up to a third of the load off its 10 ms mean, at the
+    // (single 1 ms rows up to half the load off its 10 ms mean, at the
     // FE tyres' own modes of some hundred hertz), which the analytic tyre
     // has not; the raw peaks are printed above.
     near("max_nlg_force_10ms_N", 0.10);
