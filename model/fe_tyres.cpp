@@ -86,25 +86,29 @@ TyreCurve staticCurve(const fe::FeTyre& inflated, const std::vector<double>& fra
     return c;
 }
 
+namespace {
+
+// The standard rows, to 0.68 of the section height, and with the deeper ones.
+const std::vector<double> kShallowFractions = {0.03, 0.06, 0.10, 0.15, 0.20, 0.26, 0.32,
+                                               0.38, 0.44, 0.50, 0.56, 0.62, 0.68};
+const std::vector<double> kDeepFractions = [] {
+    std::vector<double> d = kShallowFractions;
+    for (double x : {0.76, 0.84, 0.90}) d.push_back(x);
+    return d;
+}();
+
+}  // namespace
+
 const std::vector<double>& calibrationFractions(const fe::FeTyreParams& p) {
-    static const std::vector<double> f = {0.03, 0.06, 0.10, 0.15, 0.20, 0.26, 0.32,
-                                          0.38, 0.44, 0.50, 0.56, 0.62, 0.68};
-    static const std::vector<double> deep = [] {
-        std::vector<double> d = f;
-        for (double x : {0.76, 0.84, 0.90}) d.push_back(x);
-        return d;
-    }();
-    return p.bead_height > 0 ? deep : f;
+    return p.bead_height > 0 ? kDeepFractions : kShallowFractions;
 }
 
-std::vector<double> calibrationFractions(const fe::FeTyreParams& p, double depth) {
+std::vector<double> calibrationFractions(double depth) {
     if (!(depth > 0 && depth < 1))
         throw std::invalid_argument("press depth " + std::to_string(depth) +
                                     " is not inside (0, 1) of the section height");
-    fe::FeTyreParams deep = p;
-    if (deep.bead_height <= 0) deep.bead_height = 1;  // any: the list with the deeper rows
     std::vector<double> f;
-    for (double x : calibrationFractions(deep))
+    for (double x : kDeepFractions)
         if (x < depth - 1e-12) f.push_back(x);
     f.push_back(depth);
     return f;

@@ -43,12 +43,10 @@ TyreCurve staticCurve(const fe::FeTyre& inflated, const std::vector<double>& fra
 /// follows it to bottoming (tests/fe/test_tyre_deep_press).
 const std::vector<double>& calibrationFractions(const fe::FeTyreParams& p);
 
-/// The same rows to a chosen depth instead (catapult calibrate --depth): the
-/// fractions of calibrationFractions(p) below `depth`, then `depth` itself;
-/// with a depth past the standard rows (a tyre without a bead region pressed
-/// beyond 0.68), 0.76, 0.84 and 0.90 on the way to it. Throws
-/// std::invalid_argument unless 0 < depth < 1.
-std::vector<double> calibrationFractions(const fe::FeTyreParams& p, double depth);
+/// The same rows to a chosen depth instead, for any tyre (catapult calibrate
+/// --depth): the fractions of the deeper list above below `depth`, then
+/// `depth` itself. Throws std::invalid_argument unless 0 < depth < 1.
+std::vector<double> calibrationFractions(double depth);
 
 /// A key naming an FE tyre by everything that shapes its static curve (two
 /// gears with equal keys have the same tyre: one calibration serves both).

@@ -100,7 +100,7 @@ void calibrateTyres(ModelDocument& doc, const ModelSpec& spec, bool quiet, doubl
         if (!done.count(key)) {
             if (!quiet) std::cerr << "calibrating the " << spec.gears[g].name << " tyre...\n";
             const fe::FeTyreParams p = feTyreParams(spec, g);
-            done[key] = staticCurve(inflatedTyre(spec, g), depth > 0 ? calibrationFractions(p, depth) : calibrationFractions(p));
+            done[key] = staticCurve(inflatedTyre(spec, g), depth > 0 ? calibrationFractions(depth) : calibrationFractions(p));
         }
         const TyreCurve& c = done[key];
         std::vector<std::string> rows;

@@ -57,8 +57,8 @@ void WindowPeak::add(double t, double value) {
     if (std::isnan(first_)) first_ = t;
     rows_.emplace_back(t, value);
     sum_ += value;
-    // The rows in (t - window, t]; the half-row tolerance keeps a row exactly
-    // a window back out despite round-off in the output times.
+    // The rows in (t - window, t]; a tolerance of 1e-9 of the window keeps a
+    // row exactly a window back out despite round-off in the output times.
     const double eps = 1e-9 * window;
     while (rows_.front().first <= t - window + eps) {
         sum_ -= rows_.front().second;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -11,7 +10,6 @@
 
 #include "model/reader.h"
 #include "model/errors.h"
-#include "model/fe_tyres.h"
 #include "study/launch.h"
 
 namespace catapult {

@@ -64,16 +64,16 @@ TEST(TyreDeepPress, CalibrationPressesATyreWithABeadRegionTo90Percent) {
     EXPECT_TRUE(std::equal(plain.begin(), plain.end(), deep.begin())) << "the same rows, then deeper ones";
     EXPECT_EQ(deep.size(), plain.size() + 3);
     // catapult calibrate --depth: the same rows to the depth asked for.
-    const std::vector<double> to80 = calibrationFractions(feTyreParams(spec, 0), 0.80);
+    const std::vector<double> to80 = calibrationFractions(0.80);
     ASSERT_EQ(to80.size(), plain.size() + 2);
     EXPECT_TRUE(std::equal(plain.begin(), plain.end(), to80.begin()));
     EXPECT_DOUBLE_EQ(to80[plain.size()], 0.76);
     EXPECT_DOUBLE_EQ(to80.back(), 0.80);
-    const std::vector<double> to50 = calibrationFractions(feTyreParams(spec, 0), 0.50);
+    const std::vector<double> to50 = calibrationFractions(0.50);
     EXPECT_DOUBLE_EQ(to50.back(), 0.50);
     EXPECT_EQ(std::count(to50.begin(), to50.end(), 0.50), 1) << "0.50 is a standard row: once";
     for (double bad : {0.0, 1.0, -0.1, 1.5})
-        EXPECT_THROW(calibrationFractions(feTyreParams(spec, 0), bad), std::invalid_argument) << bad;
+        EXPECT_THROW(calibrationFractions(bad), std::invalid_argument) << bad;
 }
 
 TEST(TyreDeepPress, TheNoseTyreCarriesARisingLoadTo90PercentOfItsSection) {
