@@ -31,6 +31,7 @@ catapult_test_suite(unit_tests unit
   test_stepper.cpp
   test_tail_bumper.cpp
   test_units.cpp
+  test_window_peak.cpp
 )
 catapult_test_suite(fe_unit_tests unit
   fe/test_deck_contact.cpp
