@@ -195,7 +195,9 @@ TEST(FeLaunch, SmallerNoseTyresBottomOnTheirRimsAtASteepBarAndTheRunSaysWhen) {
     EXPECT_GT(*S.at("max_nlg_force_N"), 600e3) << "the seed's 50 deg case: about 680 kN on the reduced model";
     EXPECT_GT(*S.at("max_nlg_tyre_deflection_ratio"), 0.75) << "pressed past three quarters of the section";
     EXPECT_GT(*S.at("nlg_bottomed_time_s"), 0.0);
-    EXPECT_LT(*S.at("energy_residual"), 1e-3);
+    // Measured 4.4e-5 (2.3e-5 with beta 2 us): the rim contact's springs,
+    // damping and rim work are in the books.
+    EXPECT_LT(*S.at("energy_residual"), 1e-4);
     std::string told;
     for (const std::string& e : r.events)
         if (e.find("nose tyre 1 bottomed on its rim") != std::string::npos) told = e;

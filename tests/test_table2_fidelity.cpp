@@ -66,6 +66,8 @@ void expectAgreement(const Both& b, const char* label) {
     near("max_mlg_force_10ms_N", 0.10);
     near("max_pitch_rate_dps_after_stroke_end", 0.10);
     EXPECT_NEAR(key(r, "liftoff_time_s"), key(f, "liftoff_time_s"), 0.1) << label;
+    // Measured 4.5e-4 (35 deg) and 4.9e-4 (50 deg) with the bead regions
+    // (6.2e-5 without; README, known limits).
     EXPECT_LT(key(f, "energy_residual"), 1e-3) << label << ": the full launch closes its energy books";
 }
 
@@ -99,6 +101,8 @@ TEST(Table2BothFidelities, Case4At50DegreesRunsThroughAndAgrees) {
     expectAgreement(b, "50 deg");
     const LaunchResult& f = b.full;
     EXPECT_GT(key(f, "max_nlg_force_10ms_N"), 600e3) << "the steepest case loads the nose gear most";
+    // Measured 0.707: pressed well past rated deflection (0.32), as deep as
+    // the study goes.
     EXPECT_GT(key(f, "max_nlg_tyre_deflection_ratio"), 0.6);
     // A tyre that bottoms says so, and the summary times it (none here).
     bool told = false;

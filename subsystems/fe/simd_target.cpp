@@ -40,14 +40,18 @@ std::string cpuinfo(const std::string& key) {
 }  // namespace
 
 std::string cpuModel() {
-    std::string name = cpuinfo("model name");
-    if (name.empty()) {
-        const std::string implementer = cpuinfo("CPU implementer"), part = cpuinfo("CPU part");
-        if (!implementer.empty()) name = "CPU implementer " + implementer + ", part " + part;
-    }
-    if (name.empty()) name = "unknown";
-    const unsigned n = std::thread::hardware_concurrency();
-    return n > 0 ? name + " (" + std::to_string(n) + " logical processors)" : name;
+    // Read once per process: sweeps and the optimiser run many launches.
+    static const std::string model = [] {
+        std::string name = cpuinfo("model name");
+        if (name.empty()) {
+            const std::string implementer = cpuinfo("CPU implementer"), part = cpuinfo("CPU part");
+            if (!implementer.empty()) name = "CPU implementer " + implementer + ", part " + part;
+        }
+        if (name.empty()) name = "unknown";
+        const unsigned n = std::thread::hardware_concurrency();
+        return n > 0 ? name + " (" + std::to_string(n) + " logical processors)" : name;
+    }();
+    return model;
 }
 
 }  // namespace catapult::fe
