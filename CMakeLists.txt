@@ -9,12 +9,20 @@ endif()
 # No -DNDEBUG: Debian's Simbody headers change class layouts with NDEBUG
 # (their debug members), and a mismatch with the library crashes in
 # realizeTopology().
-# -march=native: the hex8 one-point kernels run 8 elements per AVX-512
-# vector (subsystems/fe/hex8.cpp, 4–5× the scalar speed); the project is built
-# on the machine that runs it. GCC 12.0–12.2 then warns "'__Y' may be used
-# uninitialized" inside its own avx512fintrin.h where Eigen's AVX-512 code
-# (dense solvers in some tests) is inlined: a false positive, GCC bug 105593.
-set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=native" CACHE STRING "Release flags" FORCE)
+# No -march=native by default: the binary runs on any processor of its
+# architecture (a sweep's MPI ranks may run on other nodes than the one that
+# built it). The FE kernels are compiled for each SIMD target and chosen at
+# run time (subsystems/fe/kernels.h); CATAPULT_NATIVE=ON compiles the rest
+# of the code for the building machine as well.
+option(CATAPULT_NATIVE "Compile for the building machine's processor (-march=native)" OFF)
+if(CATAPULT_NATIVE)
+  # GCC 12.0–12.2 then warns "'__Y' may be used uninitialized" inside its own
+  # avx512fintrin.h where Eigen's AVX-512 code is inlined: a false positive,
+  # GCC bug 105593 (silenced below).
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2 -march=native" CACHE STRING "Release flags" FORCE)
+else()
+  set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags" FORCE)
+endif()
 
 option(CATAPULT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CATAPULT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
@@ -37,8 +45,8 @@ if(CATAPULT_WITH_MPI)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
-# GCC bug 105593 (the false "may be used uninitialized" in avx512fintrin.h
-# above), fixed in 12.3.
+# GCC bug 105593 (the false "may be used uninitialized" in avx512fintrin.h,
+# where the AVX-512 kernels or Eigen's AVX-512 code are inlined), fixed in 12.3.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 12.3)
   add_compile_options(-Wno-maybe-uninitialized)
 endif()

@@ -168,10 +168,50 @@ for c in r["constraints"]:
     print(f"  {c['metric']} = {c.get('value', float('nan')):.6g} {c['unit']} (upper {c['upper']}, active {c.get('active')})")
 PY
 
+# The FE kernels on every SIMD target this processor runs (CATAPULT_SIMD
+# forces each in turn; the first is the one a run uses): ns per element per
+# evaluation, the floating-point operations per element counted from the
+# compiled kernels (scripts/kernel_flops.py) and the rate they make.
 if [[ -x build/bench_fe ]]; then
     echo
-    echo "FE kernels (time per element per force evaluation):"
-    build/bench_fe --benchmark_min_time=0.2 2>/dev/null | grep -E "^(BM|Hex|Membrane|Cavity|Fe)" || build/bench_fe --benchmark_min_time=0.2
+    echo "FE kernels (time per element per force evaluation), $(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | sed 's/.*: //'):"
+    "$CATAPULT_PYTHON" scripts/kernel_flops.py build/bench_fe > "$tmp/flops.txt" || true
+    sed 's/^/  /' "$tmp/flops.txt"
+    # The targets this build and processor run: those CATAPULT_SIMD accepts.
+    targets=""
+    for target in avx512 avx2 sse2 neon generic; do
+        CATAPULT_SIMD=$target build/catapult check data/models/uav20t.xml >/dev/null 2>&1 && targets+="$target "
+    done
+    for target in $targets; do
+        echo "  target $target:"
+        CATAPULT_SIMD=$target build/bench_fe --benchmark_min_time=0.2 --benchmark_repetitions=3 \
+            --benchmark_report_aggregates_only=true --benchmark_format=json 2>/dev/null > "$tmp/kernels.json" || true
+        "$CATAPULT_PYTHON" - "$tmp/kernels.json" "$tmp/flops.txt" "$target" <<'PY'
+import json, re, sys
+try:
+    runs = json.load(open(sys.argv[1]))["benchmarks"]
+except (OSError, ValueError, KeyError):
+    print("    bench_fe gave no results"); sys.exit(0)
+flops = {}
+for line in open(sys.argv[2]):
+    m = re.match(r"(\S+)\s+(hex8|membrane)[^:]*: (\d+) floating", line)
+    if m:
+        flops[(m.group(1), m.group(2))] = int(m.group(3))
+for b in runs:
+    if b.get("aggregate_name") != "median":
+        continue
+    per = next((v for k, v in b.items() if k.startswith("time/")), None)
+    if per is None:
+        continue
+    ns = per * 1e9
+    name = b["run_name"]
+    kernel = "hex8" if name.startswith("BM_Hex8ElasticAndDamping") else "membrane" if name.startswith("BM_MembraneInternal") else None
+    rate = ""
+    if kernel and (sys.argv[3], kernel) in flops:
+        rate = f"  ({flops[(sys.argv[3], kernel)]} flop, {flops[(sys.argv[3], kernel)] / ns:.1f} GFLOP/s)"
+    print(f"    {name:<44} {ns:8.1f} ns{rate}")
+PY
+    done
 fi
 
 # With --full: one default launch at full fidelity (four FE tyres and the FE

@@ -32,6 +32,7 @@
 #include "study/sweep.h"
 #ifdef CATAPULT_HAVE_MPI
 #include "study/sweep_mpi.h"
+#include "subsystems/fe/simd_target.h"
 #endif
 
 namespace {
@@ -333,6 +334,15 @@ int main(int argc, char** argv) {
     } catch (const CLI::ParseError& e) {
         const int rc = app.exit(e);
         return rc == 0 ? 0 : 2;
+    }
+
+    // The FE kernels' SIMD target, if CATAPULT_SIMD forces one, is input:
+    // checked before anything is read or written.
+    try {
+        fe::simdTarget();
+    } catch (const std::invalid_argument& e) {
+        std::cerr << "catapult: " << e.what() << "\n";
+        return 2;
     }
 
     try {

@@ -43,9 +43,22 @@ catapult_test_suite(fe_unit_tests unit
   fe/test_pin_mesh.cpp
   fe/test_plastic_hex8.cpp
   fe/test_rim_contact.cpp
+  fe/test_simd_target.cpp
   fe/test_tyre_mesh.cpp
   fe/test_vtk_writer.cpp
 )
+# The FE kernels of each SIMD target define no symbol outside their own
+# namespace (subsystems/fe/kernels.h).
+get_property(fe_targets GLOBAL PROPERTY CATAPULT_FE_TARGETS)
+get_property(fe_baseline GLOBAL PROPERTY CATAPULT_FE_BASELINE)
+set(fe_objects "")
+foreach(target IN LISTS fe_targets)
+  list(APPEND fe_objects $<TARGET_OBJECTS:fe_kernels_${target}>)
+endforeach()
+add_test(NAME fe_kernel_symbols
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} "-DTARGETS=${fe_targets}" "-DOBJECTS=${fe_objects}"
+          -DBASELINE=${fe_baseline} -P ${PROJECT_SOURCE_DIR}/tests/check_kernel_symbols.cmake)
+set_tests_properties(fe_kernel_symbols PROPERTIES LABELS unit)
 catapult_test_suite(fe_verification_tests verification
   fe/test_fe_pin.cpp
   fe/test_fe_tyre.cpp

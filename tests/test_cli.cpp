@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tests/model_input_errors.h"
+#include "subsystems/fe/simd_target.h"
 #include "tests/scratch_files.h"
 
 namespace {
@@ -27,8 +29,9 @@ struct Result {
     std::string output;  // stdout and stderr together
 };
 
-Result run(const std::string& args) {
-    const std::string cmd = std::string(CATAPULT_BINARY) + " " + args + " 2>&1";
+// The program with these arguments; env: "NAME=VALUE" settings before it.
+Result run(const std::string& args, const std::string& env = "") {
+    const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(CATAPULT_BINARY) + " " + args + " 2>&1";
     FILE* p = popen(cmd.c_str(), "r");
     std::string out;
     std::array<char, 4096> buf{};
@@ -333,15 +336,29 @@ TEST(Cli, ShortRunWritesTheRunFolder) {
     ASSERT_TRUE(j.contains("cpu") && j["cpu"].is_string());
     EXPECT_FALSE(j["cpu"].get<std::string>().empty());
     ASSERT_TRUE(j.contains("simd_target") && j["simd_target"].is_string());
-#if defined(__AVX512F__)
-    EXPECT_EQ(j["simd_target"], "AVX-512");
-#elif defined(__AVX2__)
-    EXPECT_EQ(j["simd_target"], "AVX2");
-#elif defined(__ARM_NEON)
-    EXPECT_EQ(j["simd_target"], "NEON");
-#else
-    EXPECT_NE(j["simd_target"], "");
-#endif
+    const char* forced = std::getenv("CATAPULT_SIMD");
+    EXPECT_EQ(j["simd_target"], forced && *forced ? std::string(forced) : catapult::fe::simdTargets().front());
+}
+
+TEST(Cli, ForcedSimdTargetRunsAndIsNamedInTheSummary) {
+    // The baseline every processor of the architecture runs, forced over the
+    // widest: the same launch, the summary naming it.
+    const std::string baseline = catapult::fe::simdTargets().back();
+    const fs::path dir = scratch("forced_simd");
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string() +
+                         " --set simulation@t_end=0.1s", "CATAPULT_SIMD=" + baseline);
+    ASSERT_EQ(r.status, 0) << r.output;
+    std::ifstream sj(dir / "summary.json");
+    EXPECT_EQ(nlohmann::json::parse(sj)["simd_target"], baseline);
+}
+
+TEST(Cli, UnknownSimdTargetIsAnInputErrorNamingTheTargets) {
+    const fs::path dir = scratch("unknown_simd");
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + dir.string(), "CATAPULT_SIMD=avx1024");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("CATAPULT_SIMD = \"avx1024\""), std::string::npos) << r.output;
+    for (const std::string& t : catapult::fe::simdTargets()) EXPECT_NE(r.output.find(t), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir));
 }
 
 }  // namespace

@@ -99,7 +99,7 @@
 /// its centre (the one-point scheme's only sample) still looks healthy. Forces
 /// are meaningless once it is ≤ 0: the caller stops the run and names the element.
 
-#include "subsystems/fe/lanes.h"
+#include "subsystems/fe/kernels.h"
 #include "subsystems/fe/mooney_rivlin.h"
 
 #include <Eigen/Core>
@@ -133,27 +133,14 @@ class Hex8Block;
 
 namespace detail {
 
-// The one-point kernels process kHex8Lanes consecutive elements at once, one
-// element per lane (lanes.h).
+// The one-point kernels' reference data is stored in groups of kHex8Lanes
+// consecutive elements, one element per lane; the kernels run each group at
+// the width of the SIMD target in use (kernels.h, simd_target.h).
 constexpr int kHex8Lanes = kLanes;
 using Hex8Pack = Pack;
 
-// Everything the one-point kernels need that depends on the reference
-// configuration alone. T is double for one element, or Hex8Pack for a group
-// of kHex8Lanes consecutive elements (structure of arrays: each member holds
-// that quantity of the group's element l in lane l).
-template <class T>
-struct Hex8OnePointData {
-    T grad[3][8];   // Bₐ by component: grad[i][a] = Bₐᵢ
-    T h_ref[3][4];  // [i][α]: Rᵀ·h_α, h_α = ⅛Σ_b h_αb·X_b (γ_αa = ⅛h_αa − h_α·Bₐ)
-    T inv_det0[8];  // −s₀s₁s₂/det[edges at corner] in the reference (sᵢ the corner's signs)
-    T frame[3][3];  // element axes R (columns), R(i, j) = frame[i][j]
-    T inv_half[3];  // 1/aᵢ
-    T vol;          // V₀
-    T c_normal;     // (V₀/6)·E/(1 − ν²)
-    T c_shear;      // (V₀/6)·G
-    T c_twist;      // (V₀/18)·E
-};
+// The reference data of a group of kHex8Lanes elements is a
+// Hex8OnePointData<Hex8Pack> (kernels.h).
 
 /// For tests: accumulateForces of a OnePointHourglass block evaluated element
 /// by element through the scalar instantiation of the kernels (the reference

@@ -1,6 +1,6 @@
 #include "subsystems/fe/membrane.h"
 
-#include "subsystems/fe/simd.h"
+#include "subsystems/fe/kernels.h"
 
 #include <algorithm>
 #include <cmath>
@@ -52,136 +52,11 @@ void requireParameter(bool ok, const char* name, double value, const char* allow
     }
 }
 
-// Layout of the force and energy kernels (lane types, gather and scatter of
-// simd.h). The arithmetic of one quad (quadKernel) is written once on a lane
-// type T: double for one quad, or Pack (kLanes = 8 doubles, one AVX-512
-// register) for a group of 8 consecutive quads in lockstep, quad 8b + l of
-// group b in lane l. The reference data is a structure of packs per group
-// (MembraneBlock::kernel_), the group's node offsets beside it
-// (group_nodes_); the last group's lanes past the end of the block repeat the
-// last quad, are computed, and are left out of the energy (firstLanes) and of
-// the forces (only the real lanes are scattered). A group gathers its nodes'
-// positions into packs, xs[i][a] = component i of local node a in every lane
-// (one 4-wide load per node, 7 shuffles per local node), and its forces are
-// added to the nodes lane after lane, so that quads sharing a node add in
-// element order, as in the scalar instantiation (T = double, quad by quad
-// from the connectivity: detail::membraneScalarInternalForces, the tests'
-// reference). The additions of a group wait in a buffer until the next
-// group is computed, so that the processor overlaps the two.
-// Per quad (nodes 1–4): b₁ = (x₃ − x₁) + (x₂ − x₄), b₂ = (x₃ − x₁) − (x₂ − x₄),
-// b₃ = (x₁ + x₃) − (x₂ + x₄), q = (δ₁₁, δ₂₂, δ₃₃, 2δ₁₂, 2δ₁₃, 2δ₂₃),
-// δ_ij = b_i·b_j − B_i·B_j, m = K·q, U = ¼·q·m. Since ∂U/∂q = ½·m and
-// ∂δ_ij/∂b_i = b_j (2b_i for i = j), ∂U/∂b₁ = m₀·b₁ + m₃·b₂ + m₄·b₃,
-// ∂U/∂b₂ = m₃·b₁ + m₁·b₂ + m₅·b₃, ∂U/∂b₃ = m₄·b₁ + m₅·b₂ + m₂·b₃, and
-// f_a = ξ_a·∂U/∂b₁ + η_a·∂U/∂b₂ + ξ_a·η_a·∂U/∂b₃: about 130 arithmetic
-// operations per quad, the Gauss sum being folded into K at construction.
-// Measured (bench_fe BM_MembraneInternalForces, BM_MembraneStrainEnergy: the
-// default tyre's 768 fabric quads, inflated and irregularly deformed, the
-// force benchmark zeroing its force array every evaluation; ns per quad,
-// medians of 5 repetitions, -O2 -march=native, runs alternating): forces
-// 7.5 (7.3–8.1 over eight runs), energy only 2.85; the scalar kernel this
-// replaced (one quad at a time, its four Gauss points 4-wide) 21.9 and 7.55. Alternatives, in alternating
-// runs: hex8's gather and scatter (simd.h gatherComponents and
-// scatterComponents: per-lane index lists, masked 4-wide loads, forces added
-// straight from the registers) 9.5 and 3.7; AVX-512 gather instructions
-// instead of the 4-wide loads, the gather alone 2.0 instead of 1.7; a masked
-// 3-wide read-modify-write per node instead of 2-wide + 1, 37 % slower.
-using Pack = detail::MembranePack;
 constexpr int kLanes = detail::kMembraneLanes;
-static_assert(std::is_same_v<Pack, simd::Pack> && kLanes == simd::kLanes);
-using KernelPack = detail::MembraneKernelData<Pack>;
 using KernelScalar = detail::MembraneKernelData<double>;
-using simd::firstLanes;
-using simd::gatherComponents;
-using simd::scatterComponents;
 
 // Index of K_pq (p ≤ q) in MembraneKernelData::stiffness.
 constexpr int stiffnessIndex(int p, int q) { return p * 6 - p * (p - 1) / 2 + (q - p); }
-
-// u·v − ref, as one chain of multiply-adds.
-template <class T>
-FE_SIMD_ALWAYS_INLINE T deltaOf(const T (&u)[3], const T (&v)[3], const T& ref) {
-    return u[0] * v[0] + (u[1] * v[1] + (u[2] * v[2] - ref));
-}
-
-// The lanes' strain energies (returned, J) from their node positions xs;
-// with kForces also their nodal forces fs = ∂U/∂x.
-template <bool kForces, class T>
-FE_SIMD_ALWAYS_INLINE T quadKernel(const detail::MembraneKernelData<T>& k, const T (&xs)[3][4], T (&fs)[3][4]) {
-    T b[3][3];  // b[j][i]: component i of b_{j+1}
-    #pragma GCC unroll 3
-    for (int i = 0; i < 3; ++i) {
-        const T p = xs[i][2] - xs[i][0], r = xs[i][1] - xs[i][3];
-        b[0][i] = p + r;
-        b[1][i] = p - r;
-        b[2][i] = (xs[i][0] + xs[i][2]) - (xs[i][1] + xs[i][3]);
-    }
-    T q[6];
-    q[0] = deltaOf(b[0], b[0], k.ref_dot[0]);
-    q[1] = deltaOf(b[1], b[1], k.ref_dot[1]);
-    q[2] = deltaOf(b[2], b[2], k.ref_dot[2]);
-    q[3] = 2.0 * deltaOf(b[0], b[1], k.ref_dot[3]);
-    q[4] = 2.0 * deltaOf(b[0], b[2], k.ref_dot[4]);
-    q[5] = 2.0 * deltaOf(b[1], b[2], k.ref_dot[5]);
-    T m[6];
-    #pragma GCC unroll 6
-    for (int p = 0; p < 6; ++p) {
-        T sum = k.stiffness[stiffnessIndex(0, p)] * q[0];
-        #pragma GCC unroll 6
-        for (int r = 1; r < 6; ++r)
-            sum += k.stiffness[r < p ? stiffnessIndex(r, p) : stiffnessIndex(p, r)] * q[r];
-        m[p] = sum;
-    }
-    const T U = 0.25 * (q[0] * m[0] + q[1] * m[1] + q[2] * m[2] + q[3] * m[3] + q[4] * m[4] + q[5] * m[5]);
-    if constexpr (kForces) {
-        #pragma GCC unroll 3
-        for (int i = 0; i < 3; ++i) {
-            const T A = m[0] * b[0][i] + m[3] * b[1][i] + m[4] * b[2][i];  // ∂U/∂b₁
-            const T B = m[3] * b[0][i] + m[1] * b[1][i] + m[5] * b[2][i];  // ∂U/∂b₂
-            const T C = m[4] * b[0][i] + m[5] * b[1][i] + m[2] * b[2][i];  // ∂U/∂b₃
-            const T ApB = A + B, AmB = A - B;
-            fs[i][0] = C - ApB;
-            fs[i][1] = AmB - C;
-            fs[i][2] = ApB + C;
-            fs[i][3] = -(AmB + C);
-        }
-    }
-    return U;
-}
-
-// Energy (and, with kForces, forces into f) of all quads, in groups of kLanes
-// (the last group padded with the last quad, computed and dropped). Software
-// pipelined: a group's forces wait in a buffer and are added to the nodes
-// after the next group is computed, which the processor overlaps with that
-// computation (the order of the additions is unchanged).
-template <bool kForces>
-double quadPass(int n, const std::vector<KernelPack>& data, const std::vector<detail::MembraneGroupNodes>& nodes,
-                const Eigen::Vector3d* x, Eigen::Vector3d* f) {
-    const int groups = static_cast<int>(data.size());
-    if (groups == 0) return 0.0;
-    const double* xd = x->data();
-    double* fd = kForces ? f->data() : nullptr;
-    simd::ForceBuffer<4> buffer;
-    Pack U{};
-    for (int b = 0; b < groups; ++b) {
-        const detail::MembraneGroupNodes& g = nodes[b];
-        Pack xs[3][4];
-        if (g.guarded)
-            simd::gatherAt<true>(g.offset, xd, xs);
-        else
-            simd::gatherAt<false>(g.offset, xd, xs);
-        Pack fs[3][4];
-        U += firstLanes(quadKernel<kForces>(data[b], xs, fs), std::min(kLanes, n - b * kLanes));
-        if constexpr (kForces) {
-            if (b > 0) simd::scatterAt(buffer, nodes[b - 1].offset, kLanes, fd);
-            simd::bufferForces(fs, buffer);
-        }
-    }
-    if constexpr (kForces) simd::scatterAt(buffer, nodes[groups - 1].offset, n - (groups - 1) * kLanes, fd);
-    double sum = 0.0;
-    for (int l = 0; l < kLanes; ++l) sum += U[l];
-    return sum;
-}
 
 // Calls op(packed, scalar) for every number of the quad data.
 template <class P, class S, class Op>
@@ -190,24 +65,19 @@ void forEachNumber(P& packed, S& scalar, Op op) {
     for (int i = 0; i < 6; ++i) op(packed.ref_dot[i], scalar.ref_dot[i]);
 }
 
-// Quad by quad through the scalar instantiation (the node indices from the
-// connectivity, not the groups' offsets).
-template <bool kForces>
-double quadPassScalar(const std::vector<std::array<int, 4>>& quads, const std::vector<KernelPack>& data,
-                      const Eigen::Vector3d* x, Eigen::Vector3d* f) {
-    double U = 0.0;
-    for (std::size_t e = 0; e < quads.size(); ++e) {
-        KernelScalar k;
-        const int l = static_cast<int>(e % kLanes);
-        forEachNumber(data[e / kLanes], k, [l](const Pack& packed, double& scalar) { scalar = packed[l]; });
-        const int* c[1] = {quads[e].data()};
-        double xs[3][4];
-        gatherComponents(c, x, xs);
-        double fs[3][4];
-        U += quadKernel<kForces>(k, xs, fs);
-        if constexpr (kForces) scatterComponents(c, 1, fs, f);
-    }
-    return U;
+// A pass's job (kernels.h) over the block's groups.
+detail::MembraneJob membraneJob(const std::vector<MembraneBlock::Quad>& quads,
+                                const std::vector<detail::MembraneKernelData<detail::MembranePack>>& data,
+                                const std::vector<detail::MembraneGroupNodes>& nodes, const Eigen::Vector3d* x,
+                                Eigen::Vector3d* f) {
+    detail::MembraneJob job{};
+    job.quads = static_cast<int>(quads.size());
+    job.data = data.data();
+    job.nodes = nodes.data();
+    job.conn = quads.empty() ? nullptr : quads.front().data();
+    job.x = x->data();
+    job.f = f ? f->data() : nullptr;
+    return job;
 }
 
 }  // namespace
@@ -319,9 +189,9 @@ MembraneBlock::MembraneBlock(std::vector<Quad> quads, const std::vector<Eigen::V
         const int last_lane = e + 1 == n ? kLanes : static_cast<int>(e % kLanes) + 1;
         detail::MembraneGroupNodes& g = group_nodes_[e / kLanes];
         for (int l = static_cast<int>(e % kLanes); l < last_lane; ++l) {
-            forEachNumber(kernel_[e / kLanes], k, [l](Pack& packed, double scalar) { packed[l] = scalar; });
+            forEachNumber(kernel_[e / kLanes], k, [l](detail::MembranePack& packed, double scalar) { packed[l] = scalar; });
             for (int a = 0; a < 4; ++a) {
-                g.offset[a][simd::kLoadLane[l]] = static_cast<std::int64_t>(sizeof(Eigen::Vector3d)) * q[a];
+                g.offset[a][detail::kLoadLane[l]] = static_cast<std::int64_t>(sizeof(Eigen::Vector3d)) * q[a];
                 if (static_cast<std::size_t>(q[a]) + 1 == X.size()) g.guarded = true;
             }
         }
@@ -334,7 +204,7 @@ double MembraneBlock::addInternalForces(const std::vector<Eigen::Vector3d>& x,
         throw std::invalid_argument("MembraneBlock::addInternalForces: x and f_int need " +
                                     std::to_string(num_nodes_) + " nodes");
     }
-    return quadPass<true>(static_cast<int>(quads_.size()), kernel_, group_nodes_, x.data(), f_int.data());
+    return detail::activeKernels().membrane(membraneJob(quads_, kernel_, group_nodes_, x.data(), f_int.data()));
 }
 
 double MembraneBlock::strainEnergy(const std::vector<Eigen::Vector3d>& x) const {
@@ -342,7 +212,7 @@ double MembraneBlock::strainEnergy(const std::vector<Eigen::Vector3d>& x) const 
         throw std::invalid_argument("MembraneBlock::strainEnergy: x needs " + std::to_string(num_nodes_) +
                                     " nodes");
     }
-    return quadPass<false>(static_cast<int>(quads_.size()), kernel_, group_nodes_, x.data(), nullptr);
+    return detail::activeKernels().membrane(membraneJob(quads_, kernel_, group_nodes_, x.data(), nullptr));
 }
 
 void MembraneBlock::addLumpedMasses(std::vector<double>& m) const {
@@ -403,7 +273,7 @@ double membraneScalarInternalForces(const MembraneBlock& block, const std::vecto
         throw std::invalid_argument("MembraneBlock::addInternalForces: x and f_int need " +
                                     std::to_string(block.num_nodes_) + " nodes");
     }
-    return quadPassScalar<true>(block.quads_, block.kernel_, x.data(), f_int.data());
+    return membraneReference(membraneJob(block.quads_, block.kernel_, block.group_nodes_, x.data(), f_int.data()));
 }
 
 double membraneScalarStrainEnergy(const MembraneBlock& block, const std::vector<Eigen::Vector3d>& x) {
@@ -411,7 +281,7 @@ double membraneScalarStrainEnergy(const MembraneBlock& block, const std::vector<
         throw std::invalid_argument("MembraneBlock::strainEnergy: x needs " + std::to_string(block.num_nodes_) +
                                     " nodes");
     }
-    return quadPassScalar<false>(block.quads_, block.kernel_, x.data(), nullptr);
+    return membraneReference(membraneJob(block.quads_, block.kernel_, block.group_nodes_, x.data(), nullptr));
 }
 
 }  // namespace detail

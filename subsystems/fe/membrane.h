@@ -45,7 +45,7 @@
 
 #include <Eigen/Core>
 
-#include "subsystems/fe/lanes.h"
+#include "subsystems/fe/kernels.h"
 
 namespace catapult::fe {
 
@@ -58,31 +58,9 @@ namespace detail {
 constexpr int kMembraneLanes = kLanes;
 using MembranePack = Pack;
 
-// What the kernels need of one quad's reference configuration. With
-// b₁ = Σ ξ_a·x_a, b₂ = Σ η_a·x_a, b₃ = Σ ξ_a·η_a·x_a (four times the bilinear
-// map's coefficients) the tangents at (ξ, η) are x_ξ = (b₁ + η·b₃)/4,
-// x_η = (b₂ + ξ·b₃)/4, so the strain at every Gauss point is linear in the six
-// δ_ij = b_i·b_j − B_i·B_j (B_i the reference b_i), and the element's 2×2
-// Gauss energy is a quadratic form in them, U = ¼·qᵀ·K·q with
-// q = (δ₁₁, δ₂₂, δ₃₃, 2δ₁₂, 2δ₁₃, 2δ₂₃) and K a symmetric 6×6 matrix that
-// holds the material, the thickness, the local frames and the Gauss areas
-// (membrane.cpp derives it). T is double for one quad, or MembranePack for a
-// group of kMembraneLanes consecutive quads (structure of arrays: each member
-// holds that quantity of the group's quad l in lane l).
-template <class T>
-struct MembraneKernelData {
-    T stiffness[21];  // K, upper triangle row by row: K₀₀ … K₀₅, K₁₁ … K₁₅, …, K₅₅
-    T ref_dot[6];     // B_i·B_j: 11, 22, 33, 12, 13, 23
-};
-
-// Where the nodes of a group of kMembraneLanes quads are, for the kernels'
-// gather and scatter (simd.h): offset[a][k] = byte offset in the node array,
-// 24·(node index), of local node a of the group's quad in lane
-// simd::kLoadLane[k].
-struct MembraneGroupNodes {
-    std::int64_t offset[4][kMembraneLanes];
-    bool guarded;  // a quad uses the node array's last node (the gather must not read past it)
-};
+// The reference data of a group of kMembraneLanes quads is a
+// MembraneKernelData<MembranePack>, its nodes' offsets a MembraneGroupNodes
+// (kernels.h).
 
 /// For tests: MembraneBlock::addInternalForces evaluated quad by quad through
 /// the scalar instantiation of the kernel, with the node indices taken from

@@ -12,6 +12,8 @@
 #include <Eigen/Core>
 #include <gtest/gtest.h>
 
+#include "subsystems/fe/simd_target.h"
+
 namespace catapult::fe::test_support {
 
 using Nodes = std::vector<Eigen::Vector3d>;
@@ -44,6 +46,18 @@ inline std::string measured(double value) {
     os.precision(4);
     os << value;
     return os.str();
+}
+
+// Runs body() once on every SIMD target this processor runs (simd_target.h),
+// each failure naming its target, and restores the target in use after.
+inline void forEachSimdTarget(const std::function<void()>& body) {
+    const std::string before = simdTarget();
+    for (const std::string& target : simdTargets()) {
+        useSimdTarget(target);
+        SCOPED_TRACE("SIMD target " + target);
+        body();
+    }
+    useSimdTarget(before);
 }
 
 }  // namespace catapult::fe::test_support

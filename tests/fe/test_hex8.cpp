@@ -417,7 +417,7 @@ TEST(Hex8Block, VectorisedOnePointKernelMatchesScalarPath) {
     ASSERT_NE(n % detail::kHex8Lanes, 0);  // a padded last group
     Nodes f = zeros(d.x.size());
     ASSERT_GT(block.accumulateInternalForces(d.x, f).strain_energy, 1.0);  // a real load, ~1e3 J
-    expectBatchesMatchScalarPath(block, d.x, d.v, 2e-4);
+    test_support::forEachSimdTarget([&] { expectBatchesMatchScalarPath(block, d.x, d.v, 2e-4); });
 }
 
 TEST(Hex8Block, VectorisedOnePointKernelFindsSmallestDetFInBatchAndInRemainder) {
@@ -438,18 +438,20 @@ TEST(Hex8Block, VectorisedOnePointKernelFindsSmallestDetFInBatchAndInRemainder) 
     ASSERT_LE((cases[0].element / kL + 1) * kL, n) << "element 10 must lie in a full group";
     ASSERT_GE(cases[1].element, n / kL * kL) << "element 29 must lie in the padded last group";
     const Hex8Block block(m.conn, m.X, MooneyRivlin{}, Hex8Integration::OnePointHourglass);
-    for (const Case& c : cases) {
-        Nodes x = base.x;
-        Vector3d centroid = Vector3d::Zero();
-        for (int node : m.conn[c.element]) centroid += base.x[node] / 8.0;
-        x[c.node] += 0.5 * (centroid - x[c.node]);
-        Nodes f = zeros(x.size());
-        const Hex8ForceResult r = block.accumulateInternalForces(x, f);
-        EXPECT_EQ(r.min_det_F_element, c.element);
-        EXPECT_GT(r.min_det_F, 0.1);
-        EXPECT_LT(r.min_det_F, 0.5);
-        expectBatchesMatchScalarPath(block, x, base.v, 2e-4);
-    }
+    test_support::forEachSimdTarget([&] {
+        for (const Case& c : cases) {
+            Nodes x = base.x;
+            Vector3d centroid = Vector3d::Zero();
+            for (int node : m.conn[c.element]) centroid += base.x[node] / 8.0;
+            x[c.node] += 0.5 * (centroid - x[c.node]);
+            Nodes f = zeros(x.size());
+            const Hex8ForceResult r = block.accumulateInternalForces(x, f);
+            EXPECT_EQ(r.min_det_F_element, c.element);
+            EXPECT_GT(r.min_det_F, 0.1);
+            EXPECT_LT(r.min_det_F, 0.5);
+            expectBatchesMatchScalarPath(block, x, base.v, 2e-4);
+        }
+    });
 }
 
 TEST_P(Hex8Scheme, StableStepIsBelowCriticalStepOfLumpedMesh) {

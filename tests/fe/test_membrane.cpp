@@ -524,18 +524,21 @@ TEST(MembraneVectorised, MatchesScalarKernelWithPaddedLastGroup) {
     constexpr int kL = detail::kMembraneLanes;
     static_assert((7 * 5) % kL != 0 && 7 * 5 > 2 * kL, "several groups, the last one padded");
     static_assert(5 < kL, "a single, padded group");
-    expectVectorisedMatchesScalar(7, 5, false, 41);
-    expectVectorisedMatchesScalar(7, 5, true, 42);
-    expectVectorisedMatchesScalar(5, 1, false, 43);
-    expectVectorisedMatchesScalar(5, 1, true, 44);
-    expectVectorisedMatchesScalar(1, 1, false, 45);
-    expectVectorisedMatchesScalar(4, 2 * kL / 4, false, 46);  // whole groups only
+    test_support::forEachSimdTarget([] {
+        expectVectorisedMatchesScalar(7, 5, false, 41);
+        expectVectorisedMatchesScalar(7, 5, true, 42);
+        expectVectorisedMatchesScalar(5, 1, false, 43);
+        expectVectorisedMatchesScalar(5, 1, true, 44);
+        expectVectorisedMatchesScalar(1, 1, false, 45);
+        expectVectorisedMatchesScalar(4, 2 * kL / 4, false, 46);  // whole groups only
+    });
 }
 
 TEST(MembraneVectorised, EveryQuadCountsOnceInTheLastGroup) {
     // n quads, one per block of the same sheet, against the block of all n:
     // the padded lanes of the last group must add neither energy nor force.
-    for (int n : {1, 5, detail::kMembraneLanes + 3}) {
+    test_support::forEachSimdTarget([] {
+    for (int n : {1, 5, 3, detail::kMembraneLanes + 3}) {
         const Mesh m = sheet(0.04 * n, 0.05, n, 1, 0.3, 50 + n);
         const MembraneBlock block(m.quads, m.X, fabric());
         const Nodes x = transformed(m.X, Eigen::Vector3d(1.1, 0.97, 1.0).asDiagonal(), Eigen::Vector3d::Zero());
@@ -552,6 +555,7 @@ TEST(MembraneVectorised, EveryQuadCountsOnceInTheLastGroup) {
             EXPECT_LT((f[i] - f_sum[i]).norm(), 1e-12 * f_max) << n << " quads: node " << i;
         EXPECT_NEAR(U, U_sum, 1e-12 * U_sum) << n;
     }
+    });
 }
 
 TEST(MembraneValidation, RejectsNodeArraysOfTheWrongSize) {
