@@ -1,5 +1,7 @@
 #include "subsystems/fe/gas_cavity.h"
 
+#include "subsystems/fe/kernels.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -19,48 +21,42 @@ void requireParameter(bool ok, const char* name, double value, const char* allow
     }
 }
 
+// A pass over these faces (kernels.h; the target's kernels compute them).
+detail::GasFacesJob facesJob(const std::vector<std::array<int, 4>>& faces, const std::vector<Eigen::Vector3d>& x) {
+    detail::GasFacesJob job{};
+    job.faces = static_cast<int>(faces.size());
+    job.conn = faces.empty() ? nullptr : faces.front().data();
+    job.x = x.empty() ? nullptr : x.front().data();
+    return job;
+}
+
 // 6V's share of the faces (see volumeTimesSix in the header):
 // (x₁ − o)·(p×q) − ½·p·(b×c) = p·(q×(x₁ − o) − ½·b×c).
-double faceVolumesTimesSix(const std::vector<std::array<int, 4>>& faces, const Eigen::Vector3d* xp,
+double faceVolumesTimesSix(const std::vector<std::array<int, 4>>& faces, const std::vector<Eigen::Vector3d>& x,
                            const Eigen::Vector3d& o) {
-    double six_v = 0.0;
-    for (const std::array<int, 4>& q : faces) {
-        const Eigen::Vector3d& x1 = xp[q[0]];
-        const Eigen::Vector3d& x2 = xp[q[1]];
-        const Eigen::Vector3d& x4 = xp[q[3]];
-        const Eigen::Vector3d p = xp[q[2]] - x1;
-        six_v += p.dot((x4 - x2).cross(x1 - o) - 0.5 * (x2 - x1).cross(x4 - x1));
-    }
-    return six_v;
+    detail::GasFacesJob job = facesJob(faces, x);
+    for (int i = 0; i < 3; ++i) job.origin[i] = o[i];
+    return detail::activeKernels().gas_volume(job);
 }
 
 // Adds s12·12·g_a of every face into out and returns Σ (u + v) over the
-// faces (with kSumArea; twice their vector area, m²). Face geometry from x₁:
-// the edges b = x₂ − x₁, c = x₄ − x₁ and the diagonal p = x₃ − x₁ (so
+// faces (twice their vector area, m²). Face geometry from x₁: the edges
+// b = x₂ − x₁, c = x₄ − x₁ and the diagonal p = x₃ − x₁ (so
 // d = x₁ − x₂ + x₃ − x₄ = p − b − c). With u = b×p, v = p×c, w = b×c (twice
 // the vector areas of the triangles 123, 134, 124) the header's
 // g_a = ¼·b×c + α_a·b×d + β_a·d×c become
 //   g₁ = (u + v + w)/12,  g₂ = (2u + v)/12,  g₃ = (2u + 2v − w)/12,  g₄ = (u + 2v)/12:
 // three cross products instead of the three of b, c, d plus their weighted
 // sums. Σ_a g_a = (u + v)/2 = ½·p×q, the face's vector area.
-// Takes raw pointers: through the vectors, every store into out would make
-// the compiler reload both data pointers.
-template <bool kSumArea>
-Eigen::Vector3d scatterFaceGradients(const std::vector<std::array<int, 4>>& faces, const Eigen::Vector3d* xp,
-                                     double s12, Eigen::Vector3d* op) {
-    Eigen::Vector3d area2 = Eigen::Vector3d::Zero();
-    for (const std::array<int, 4>& q : faces) {
-        const Eigen::Vector3d& x1 = xp[q[0]];
-        const Eigen::Vector3d b = xp[q[1]] - x1, c = xp[q[3]] - x1, p = xp[q[2]] - x1;
-        const Eigen::Vector3d u = b.cross(p), v = p.cross(c), w = b.cross(c);
-        const Eigen::Vector3d uv = u + v;
-        op[q[0]] += s12 * (uv + w);
-        op[q[1]] += s12 * (uv + u);
-        op[q[2]] += s12 * (2.0 * uv - w);
-        op[q[3]] += s12 * (uv + v);
-        if (kSumArea) area2 += uv;
-    }
-    return area2;
+Eigen::Vector3d scatterFaceGradients(const std::vector<std::array<int, 4>>& faces,
+                                     const std::vector<Eigen::Vector3d>& x, double s12,
+                                     std::vector<Eigen::Vector3d>& out) {
+    detail::GasFacesJob job = facesJob(faces, x);
+    job.s12 = s12;
+    job.out = out.empty() ? nullptr : out.front().data();
+    double area2[3] = {0.0, 0.0, 0.0};
+    detail::activeKernels().gas_gradients(job, area2);
+    return Eigen::Vector3d(area2[0], area2[1], area2[2]);
 }
 
 }  // namespace
@@ -132,14 +128,14 @@ Eigen::Vector3d GasCavity::origin(const std::vector<Eigen::Vector3d>& x) const {
 
 double GasCavity::volumeTimesSix(const std::vector<Eigen::Vector3d>& x) const {
     const Eigen::Vector3d o = origin(x);
-    return faceVolumesTimesSix(wall_, x.data(), o) + faceVolumesTimesSix(rim_, x.data(), o);
+    return faceVolumesTimesSix(wall_, x, o) + faceVolumesTimesSix(rim_, x, o);
 }
 
 Eigen::Vector3d GasCavity::addScaledGradient(const std::vector<Eigen::Vector3d>& x, double scale,
                                              std::vector<Eigen::Vector3d>& out) const {
     const double s12 = scale / 12.0;
-    scatterFaceGradients<false>(wall_, x.data(), s12, out.data());
-    return 0.5 * scatterFaceGradients<true>(rim_, x.data(), s12, out.data());
+    scatterFaceGradients(wall_, x, s12, out);
+    return 0.5 * scatterFaceGradients(rim_, x, s12, out);
 }
 
 double GasCavity::volume(const std::vector<Eigen::Vector3d>& x) const {

@@ -117,12 +117,32 @@ struct MembraneJob {
     double* f;                                // N, or null for the energy only
 };
 
-// The kernels of one target.
+// One pass of the gas cavity over a set of its quadrilateral faces
+// (gas_cavity.h states the geometry): 6V's share of the faces about the
+// point o, or the scaled volume gradients scale/12·12·g_a added into out with
+// the sum of twice the faces' vector areas.
+struct GasFacesJob {
+    int faces;           // n
+    const int* conn;     // 4 node indices per face, 4n
+    const double* x;     // m, 3 per node
+    double origin[3];    // o, m (volume)
+    double s12;          // scale/12 (gradients)
+    double* out;         // 3 per node (gradients)
+};
+
+// The kernels of one target. The gas cavity's face loops are one face at a
+// time (each face gathers four nodes of its own); compiled per target they
+// take the target's multiply-adds: bench_fe's pressure forces and volume of
+// the default tyre 9.1 and 2.95 µs on avx512, 11.5 and 4.2 on sse2, against
+// 14.2 and 5.4 compiled in gas_cavity.cpp for the baseline (7.5 and 3.15
+// with -march=native for every file).
 struct KernelTable {
     const char* name;  // the target: "avx512", "avx2", "sse2", "neon", "generic"
     int lanes;         // W
     void (*hex8)(const Hex8Job&, Hex8Totals&);
     double (*membrane)(const MembraneJob&);
+    double (*gas_volume)(const GasFacesJob&);                        // 6V's share
+    void (*gas_gradients)(const GasFacesJob&, double (&area2)[3]);   // area2 += Σ(u + v)
 };
 
 // The scalar instantiation of the same arithmetic, element by element, as the

@@ -24,10 +24,64 @@ double membranePass(const detail::MembraneJob& job) {
     return job.f ? quadPass<true>(job) : quadPass<false>(job);
 }
 
+// The gas cavity's faces (gas_cavity.cpp states the formulas), one face at a
+// time on 3-vectors of doubles.
+struct V3 {
+    double x, y, z;
+};
+inline V3 nodeAt(const double* p, int i) { return V3{p[3 * i], p[3 * i + 1], p[3 * i + 2]}; }
+inline V3 operator-(const V3& a, const V3& b) { return V3{a.x - b.x, a.y - b.y, a.z - b.z}; }
+inline V3 operator+(const V3& a, const V3& b) { return V3{a.x + b.x, a.y + b.y, a.z + b.z}; }
+inline V3 operator*(double s, const V3& a) { return V3{s * a.x, s * a.y, s * a.z}; }
+inline V3 cross(const V3& a, const V3& b) {
+    return V3{a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
+}
+inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+inline void addAt(double* p, int i, const V3& a) {
+    p[3 * i] += a.x;
+    p[3 * i + 1] += a.y;
+    p[3 * i + 2] += a.z;
+}
+
+// 6V's share: Σ p·((x₄ − x₂)×(x₁ − o) − ½·(x₂ − x₁)×(x₄ − x₁)), p = x₃ − x₁.
+double gasVolume(const detail::GasFacesJob& job) {
+    const V3 o{job.origin[0], job.origin[1], job.origin[2]};
+    double six_v = 0.0;
+    for (int f = 0; f < job.faces; ++f) {
+        const int* q = job.conn + 4 * f;
+        const V3 x1 = nodeAt(job.x, q[0]), x2 = nodeAt(job.x, q[1]), x4 = nodeAt(job.x, q[3]);
+        const V3 p = nodeAt(job.x, q[2]) - x1;
+        six_v += dot(p, cross(x4 - x2, x1 - o) - 0.5 * cross(x2 - x1, x4 - x1));
+    }
+    return six_v;
+}
+
+// s12·12·g_a into out: with b = x₂ − x₁, c = x₄ − x₁, p = x₃ − x₁ and
+// u = b×p, v = p×c, w = b×c, 12·g = (u + v + w, 2u + v, 2u + 2v − w, u + 2v).
+void gasGradients(const detail::GasFacesJob& job, double (&area2)[3]) {
+    V3 sum{0.0, 0.0, 0.0};
+    for (int f = 0; f < job.faces; ++f) {
+        const int* q = job.conn + 4 * f;
+        const V3 x1 = nodeAt(job.x, q[0]);
+        const V3 b = nodeAt(job.x, q[1]) - x1, c = nodeAt(job.x, q[3]) - x1, p = nodeAt(job.x, q[2]) - x1;
+        const V3 u = cross(b, p), v = cross(p, c), w = cross(b, c);
+        const V3 uv = u + v;
+        addAt(job.out, q[0], job.s12 * (uv + w));
+        addAt(job.out, q[1], job.s12 * (uv + u));
+        addAt(job.out, q[2], job.s12 * (2.0 * uv - w));
+        addAt(job.out, q[3], job.s12 * (uv + v));
+        sum = sum + uv;
+    }
+    area2[0] += sum.x;
+    area2[1] += sum.y;
+    area2[2] += sum.z;
+}
+
 #define CATAPULT_FE_STRINGIFY_(x) #x
 #define CATAPULT_FE_STRINGIFY(x) CATAPULT_FE_STRINGIFY_(x)
 
-const detail::KernelTable kTable{CATAPULT_FE_STRINGIFY(CATAPULT_FE_TARGET), simd::kWidth, &hex8Pass, &membranePass};
+const detail::KernelTable kTable{CATAPULT_FE_STRINGIFY(CATAPULT_FE_TARGET), simd::kWidth, &hex8Pass, &membranePass,
+                                 &gasVolume, &gasGradients};
 
 }  // namespace
 

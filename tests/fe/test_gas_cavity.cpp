@@ -146,25 +146,28 @@ double trilinearHexVolume(const Eigen::Vector3d c[8]) {
 }
 
 TEST(GasCavityVolume, HexahedronWithWarpedFacesIsExact) {
-    // Six non-planar bilinear faces: the divergence-theorem volume must equal
-    // the trilinear hexahedron's ∫det J, which splitting faces into triangles
-    // would miss by O(warp).
-    Eigen::Vector3d c[8];
-    for (int a = 0; a < 8; ++a) c[a] = Eigen::Vector3d(a & 1, (a >> 1) & 1, (a >> 2) & 1);
-    Nodes x(c, c + 8);
-    perturb(x, 0.2, 3);
-    for (int a = 0; a < 8; ++a) c[a] = x[a];
-    // Faces of the unit hexahedron, outward.
-    const Quads faces{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-    const GasCavity gas(faces, {}, x, tyreGas());
-    const double V = trilinearHexVolume(c);
-    EXPECT_NEAR(gas.volume(x), V, 1e-14) << "trilinear volume " << V;
-    // The faces really are warped: a split into triangles along one diagonal differs.
-    double V_tri = 0.0;
-    for (const std::array<int, 4>& q : faces) {
-        V_tri += x[q[0]].dot(x[q[1]].cross(x[q[2]])) / 6.0 + x[q[0]].dot(x[q[2]].cross(x[q[3]])) / 6.0;
-    }
-    EXPECT_GT(std::abs(V_tri - V), 1e-4);
+    // On every SIMD target (the face loops are kernels, kernels.h).
+    test_support::forEachSimdTarget([] {
+        // Six non-planar bilinear faces: the divergence-theorem volume must equal
+        // the trilinear hexahedron's ∫det J, which splitting faces into triangles
+        // would miss by O(warp).
+        Eigen::Vector3d c[8];
+        for (int a = 0; a < 8; ++a) c[a] = Eigen::Vector3d(a & 1, (a >> 1) & 1, (a >> 2) & 1);
+        Nodes x(c, c + 8);
+        perturb(x, 0.2, 3);
+        for (int a = 0; a < 8; ++a) c[a] = x[a];
+        // Faces of the unit hexahedron, outward.
+        const Quads faces{{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+        const GasCavity gas(faces, {}, x, tyreGas());
+        const double V = trilinearHexVolume(c);
+        EXPECT_NEAR(gas.volume(x), V, 1e-14) << "trilinear volume " << V;
+        // The faces really are warped: a split into triangles along one diagonal differs.
+        double V_tri = 0.0;
+        for (const std::array<int, 4>& q : faces) {
+            V_tri += x[q[0]].dot(x[q[1]].cross(x[q[2]])) / 6.0 + x[q[0]].dot(x[q[2]].cross(x[q[3]])) / 6.0;
+        }
+        EXPECT_GT(std::abs(V_tri - V), 1e-4);
+    });
 }
 
 // Observed orders of convergence of the volume of meshes n, 2n, 4n, … of a
@@ -230,31 +233,34 @@ TEST(GasCavityPressure, AdiabaticLawHoldsUnderPrescribedVolumeChange) {
 }
 
 TEST(GasCavityPressure, PressureForceIsPressureTimesCentralDifferenceOfVolume) {
-    Surface S = cubeSurface(3, [](double s) { return std::tan(kPi / 4.0 * (2.0 * s - 1.0)); });
-    for (Eigen::Vector3d& q : S.x) q = 0.25 * q.normalized();
-    const GasCavity gas(S.quads, {}, S.x, tyreGas());
-    Nodes x = S.x;
-    perturb(x, 0.02, 5);  // non-planar faces
-    Nodes f = zeros(x.size());
-    const GasCavityState st = gas.addPressureForces(x, f);
-    const double dp = st.pressure - tyreGas().ambient_pressure;
-    // V is cubic in x: the central difference is exact but for h²/6·V''' ≈
-    // h²·(face size) ≈ 1e-14 m² at h = 1e-6 m, and round-off V·1e-16/h ≈ 1e-12 m².
-    const double h = 1e-6;
-    double g_max = 0.0;
-    for (const Eigen::Vector3d& fi : f) g_max = std::max(g_max, fi.norm() / dp);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        for (int k = 0; k < 3; ++k) {
-            Nodes xp = x, xm = x;
-            xp[i](k) += h;
-            xm[i](k) -= h;
-            const double dVdx = (gas.volume(xp) - gas.volume(xm)) / (2.0 * h);
-            EXPECT_NEAR(f[i](k), dp * dVdx, 1e-8 * dp * g_max) << "node " << i << " component " << k;
+    // On every SIMD target (the face loops are kernels, kernels.h).
+    test_support::forEachSimdTarget([] {
+        Surface S = cubeSurface(3, [](double s) { return std::tan(kPi / 4.0 * (2.0 * s - 1.0)); });
+        for (Eigen::Vector3d& q : S.x) q = 0.25 * q.normalized();
+        const GasCavity gas(S.quads, {}, S.x, tyreGas());
+        Nodes x = S.x;
+        perturb(x, 0.02, 5);  // non-planar faces
+        Nodes f = zeros(x.size());
+        const GasCavityState st = gas.addPressureForces(x, f);
+        const double dp = st.pressure - tyreGas().ambient_pressure;
+        // V is cubic in x: the central difference is exact but for h²/6·V''' ≈
+        // h²·(face size) ≈ 1e-14 m² at h = 1e-6 m, and round-off V·1e-16/h ≈ 1e-12 m².
+        const double h = 1e-6;
+        double g_max = 0.0;
+        for (const Eigen::Vector3d& fi : f) g_max = std::max(g_max, fi.norm() / dp);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            for (int k = 0; k < 3; ++k) {
+                Nodes xp = x, xm = x;
+                xp[i](k) += h;
+                xm[i](k) -= h;
+                const double dVdx = (gas.volume(xp) - gas.volume(xm)) / (2.0 * h);
+                EXPECT_NEAR(f[i](k), dp * dVdx, 1e-8 * dp * g_max) << "node " << i << " component " << k;
+            }
         }
-    }
-    Nodes g = zeros(x.size());
-    EXPECT_NEAR(gas.addVolumeGradient(x, g), st.volume, 1e-17);
-    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((dp * g[i] - f[i]).norm(), 1e-12 * dp * g_max);
+        Nodes g = zeros(x.size());
+        EXPECT_NEAR(gas.addVolumeGradient(x, g), st.volume, 1e-17);
+        for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((dp * g[i] - f[i]).norm(), 1e-12 * dp * g_max);
+    });
 }
 
 TEST(GasCavityPressure, PressureLoadsOnAClosedSurfaceHaveNoResultantNorMoment) {
@@ -381,44 +387,47 @@ double referenceVolumeGradient(const Quads& faces, const std::vector<bool>& is_r
 }
 
 TEST(GasCavityPressure, AgreesWithAStraightforwardEvaluationOfTheEquations) {
-    // A warped torus far from the origin, its lowest band of faces the rim.
-    Surface S = torus(0.2, 0.08, 32, 12);
-    perturb(S.x, 0.004, 17);
-    for (Eigen::Vector3d& q : S.x) q += Eigen::Vector3d(110.0, -1.5, 0.3);
-    Quads wall, rim, all;
-    for (std::size_t f = 0; f < S.quads.size(); ++f) (f % 12 == 6 ? rim : wall).push_back(S.quads[f]);
-    all = wall;
-    all.insert(all.end(), rim.begin(), rim.end());
-    std::vector<bool> is_rim(all.size(), false);
-    std::fill(is_rim.begin() + static_cast<long>(wall.size()), is_rim.end(), true);
-    const GasCavity gas(wall, rim, S.x, tyreGas());
+    // On every SIMD target (the face loops are kernels, kernels.h).
+    test_support::forEachSimdTarget([] {
+        // A warped torus far from the origin, its lowest band of faces the rim.
+        Surface S = torus(0.2, 0.08, 32, 12);
+        perturb(S.x, 0.004, 17);
+        for (Eigen::Vector3d& q : S.x) q += Eigen::Vector3d(110.0, -1.5, 0.3);
+        Quads wall, rim, all;
+        for (std::size_t f = 0; f < S.quads.size(); ++f) (f % 12 == 6 ? rim : wall).push_back(S.quads[f]);
+        all = wall;
+        all.insert(all.end(), rim.begin(), rim.end());
+        std::vector<bool> is_rim(all.size(), false);
+        std::fill(is_rim.begin() + static_cast<long>(wall.size()), is_rim.end(), true);
+        const GasCavity gas(wall, rim, S.x, tyreGas());
 
-    Nodes x = S.x;
-    perturb(x, 0.003, 19);
-    Nodes g_ref = zeros(x.size());
-    Eigen::Vector3d rim_g;
-    double rim_abs = 0.0;
-    const double V_ref = referenceVolumeGradient(all, is_rim, x, g_ref, rim_g, rim_abs);
-    double g_max = 0.0;
-    for (const Eigen::Vector3d& gi : g_ref) g_max = std::max(g_max, gi.norm());
+        Nodes x = S.x;
+        perturb(x, 0.003, 19);
+        Nodes g_ref = zeros(x.size());
+        Eigen::Vector3d rim_g;
+        double rim_abs = 0.0;
+        const double V_ref = referenceVolumeGradient(all, is_rim, x, g_ref, rim_g, rim_abs);
+        double g_max = 0.0;
+        for (const Eigen::Vector3d& gi : g_ref) g_max = std::max(g_max, gi.norm());
 
-    EXPECT_NEAR(gas.volume(x), V_ref, 1e-13 * V_ref);
-    Nodes g = zeros(x.size());
-    EXPECT_NEAR(gas.addVolumeGradient(x, g), V_ref, 1e-13 * V_ref);
-    for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((g[i] - g_ref[i]).norm(), 1e-13 * g_max) << "node " << i;
+        EXPECT_NEAR(gas.volume(x), V_ref, 1e-13 * V_ref);
+        Nodes g = zeros(x.size());
+        EXPECT_NEAR(gas.addVolumeGradient(x, g), V_ref, 1e-13 * V_ref);
+        for (std::size_t i = 0; i < x.size(); ++i) EXPECT_LT((g[i] - g_ref[i]).norm(), 1e-13 * g_max) << "node " << i;
 
-    Nodes f = zeros(x.size());
-    const GasCavityState st = gas.addPressureForces(x, f);
-    const double P = tyreGas().initial_pressure * std::pow(gas.initialVolume() / V_ref, tyreGas().gamma);
-    const double dp = P - tyreGas().ambient_pressure;
-    EXPECT_NEAR(st.volume, V_ref, 1e-13 * V_ref);
-    EXPECT_NEAR(st.pressure, P, 1e-12 * P);
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        EXPECT_LT((f[i] - dp * g_ref[i]).norm(), 1e-12 * dp * g_max) << "node " << i;
-    }
-    // The rim band's loads nearly cancel around the ring: compare against
-    // the scale of the terms summed, not the small resultant.
-    EXPECT_LT((st.rim_force - dp * rim_g).norm(), 1e-13 * dp * rim_abs);
+        Nodes f = zeros(x.size());
+        const GasCavityState st = gas.addPressureForces(x, f);
+        const double P = tyreGas().initial_pressure * std::pow(gas.initialVolume() / V_ref, tyreGas().gamma);
+        const double dp = P - tyreGas().ambient_pressure;
+        EXPECT_NEAR(st.volume, V_ref, 1e-13 * V_ref);
+        EXPECT_NEAR(st.pressure, P, 1e-12 * P);
+        for (std::size_t i = 0; i < x.size(); ++i) {
+            EXPECT_LT((f[i] - dp * g_ref[i]).norm(), 1e-12 * dp * g_max) << "node " << i;
+        }
+        // The rim band's loads nearly cancel around the ring: compare against
+        // the scale of the terms summed, not the small resultant.
+        EXPECT_LT((st.rim_force - dp * rim_g).norm(), 1e-13 * dp * rim_abs);
+    });
 }
 
 TEST(GasCavityValidation, RejectsOpenReversedAndMisorientedSurfaces) {
