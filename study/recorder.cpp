@@ -37,8 +37,23 @@ std::string componentName(const LaunchModel& m, MobilizedBodyIndex i) {
     return fmt::format("body {}", int(i));
 }
 
-// The first component with a non-finite coordinate, speed or force state, if any.
+bool allFinite(const Vector& v) {
+    const int n = v.size();
+    if (v.hasContiguousData()) {  // the state's y is: no per-element look-up
+        const double* p = v.getContiguousScalarData();
+        return std::all_of(p, p + n, [](double x) { return std::isfinite(x); });
+    }
+    for (int k = 0; k < n; ++k)
+        if (!std::isfinite(v[k])) return false;
+    return true;
+}
+
+// The first component with a non-finite coordinate, speed or force state, if
+// any. The state's y is scanned first: looking at every body's q and u
+// through its mobilized body was 2.5 % of the run's time (perf), and the
+// bodies are only looked at to name the one that went bad.
 std::string nonFinite(const LaunchModel& m, const State& s) {
+    if (allFinite(s.getY())) return {};
     for (MobilizedBodyIndex i(1); i < m.matter.getNumBodies(); ++i) {
         const MobilizedBody& b = m.matter.getMobilizedBody(i);
         for (int k = 0; k < b.getNumQ(s); ++k)
@@ -122,17 +137,22 @@ void Recorder::record(const State& st) {
     peaks_.add(snap);
     peaks_.addRow(st.getTime(), snap);
     const double e_bal = audit_.drift(st, snap);
-    series_.rows.push_back({
+    // The row is built in its final size: built from the list and then
+    // grown by the tail bumper's two columns it was reallocated and copied,
+    // 2.5 % of the run's time (perf).
+    std::vector<double>& row = series_.rows.emplace_back();
+    row.reserve(series_.columns.size());
+    row = {
         st.getTime(), X.p()[0] - x0_, X.p()[2], v[0], v[2], a[0], pitchAngle(X.R()) * kDeg,
         -dot(w, Vec3(X.R().y())) * kDeg, n.normal, l.normal + r.normal, n.stroke,
         0.5 * (l.stroke + r.stroke), h.element.force, m_.launchBarForce(st), c.motor.force,
         af.aero.airspeed, af.aero.alpha * kDeg, a[2], l.normal, r.normal, l.stroke, r.stroke,
         n.strut.total(), std::max(0.0, n.max_deflection), std::max(0.0, 0.5 * (l.max_deflection + r.max_deflection)),
         m_.launchBarAngle(st) * kDeg, h.element.strain, c.travel - shuttle_start_, c.speed,
-        c.brake, c.motor.voltage, c.motor.current, af.aero.lift, af.aero.drag, af.thrust.thrust, e_bal});
+        c.brake, c.motor.voltage, c.motor.current, af.aero.lift, af.aero.drag, af.thrust.thrust, e_bal};
     if (m_.tail_bumper) {
-        series_.rows.back().push_back(snap.tail.clearance);
-        series_.rows.back().push_back(snap.tail.contact.normal);
+        row.push_back(snap.tail.clearance);
+        row.push_back(snap.tail.contact.normal);
     }
 }
 
