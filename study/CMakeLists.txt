@@ -3,6 +3,7 @@ add_library(study STATIC
   cosim/fe_pin_link.cpp
   cosim/fe_tyre_set.cpp
   cosim/worker_pool.cpp
+  background_rows.cpp
   energy_books.cpp
   fd_nlp.cpp
   launch.cpp

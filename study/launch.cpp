@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "model/fe_pin.h"
+#include "study/background_rows.h"
 #include "study/cosim/coupling.h"
 #include "study/cosim/fe_pin_link.h"
 #include "study/energy_books.h"
@@ -97,25 +98,33 @@ private:
 // The stepper's hooks: a row at every report (after the checks), peaks at
 // every accepted step, the held loads carried to the report state, and at
 // full fidelity the coupling's exchange at every boundary.
-StepperHooks launchHooks(const LaunchModel& m, Recorder& rec, ProgressLine& progress, cosim::Coupling* coupling,
-                         EventLog& log, VtkFrames& vtk) {
+// With rows (BackgroundRows), the rows are recorded there and the
+// report state kept there too.
+StepperHooks launchHooks(const LaunchModel& m, Recorder& rec, BackgroundRows* rows, ProgressLine& progress,
+                         cosim::Coupling* coupling, EventLog& log, VtkFrames& vtk) {
     StepperHooks hooks;
-    hooks.report = [&](const State& st) {
-        rec.check(st);
-        rec.record(st);
-        progress.report(st.getTime());
-    };
-    // Peaks are taken at every accepted step as well as at every report, so
-    // they do not depend on the output interval.
-    hooks.step = [&](const State& st) { rec.step(st); };
-    hooks.sync = [&m](const State& adv, State& rep) {
-        m.holdback->setHistory(rep, m.holdback->history(adv));
-        m.holdback->setHeldLoad(rep, m.holdback->heldLoad(adv));
-        if (m.options.fe_tyres)
-            for (std::size_t g = 0; g < m.gears.size(); ++g)
-                for (std::size_t i = 0; i < m.wheels[g].size(); ++i)
-                    m.gears[g]->setHeldLoad(rep, int(i), m.gears[g]->heldLoad(adv, int(i)));
-    };
+    if (rows) {
+        hooks.report = [rows, &log, &progress](const State& st) {
+            rows->row(st.getTime(), st.getY(), log.event_energy_loss);
+            progress.report(st.getTime());
+        };
+        hooks.step = [&rec, rows](const State& st) {
+            rec.step(st);
+            rows->flush();
+        };
+        hooks.sync = [rows](const State& adv, State&) { rows->sync(adv); };
+        hooks.restart = [rows](const State& adv) { rows->restart(adv); };
+    } else {
+        hooks.report = [&](const State& st) {
+            rec.check(st);
+            rec.record(st);
+            progress.report(st.getTime());
+        };
+        // Peaks are taken at every accepted step as well as at every report, so
+        // they do not depend on the output interval.
+        hooks.step = [&](const State& st) { rec.step(st); };
+        hooks.sync = [&m](const State& adv, State& rep) { StepUpdates::take(m, adv).apply(m, rep); };
+    }
     if (coupling) {
         hooks.macro_step = m.spec.simulation.coupling_step;
         hooks.exchange = [coupling, &log, &vtk](State& adv) {
@@ -142,7 +151,8 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     const Hookup& hook = setup.hook;
     const double x0 = hook.model->fuselage.getBodyOriginLocation(hook.state)[0];
     const double stroke_end_q = hook.shuttle_start + spec.catapult.power_stroke;
-    LaunchModel m(spec, setup.build, [&](LaunchModel& lm) { addWitnesses(lm, log, stroke_end_q, x0, full); });
+    const auto extend = [&](LaunchModel& lm) { addWitnesses(lm, log, stroke_end_q, x0, full); };
+    LaunchModel m(spec, setup.build, extend);
     State s = transferState(m, *hook.model, hook.state);
 
     // The FE participants join the launch model: the tyres' loads at rest
@@ -169,18 +179,38 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
     const double dt = spec.simulation.output_interval;
     const int n_out = static_cast<int>(std::floor(spec.simulation.t_end / dt + 1e-9));
     Recorder rec(m, audit, x0, hook.shuttle_start, std::size_t(n_out + 1));
-    rec.record(integ.getState());
+    // The rows on a second thread, with a model of their own built as m
+    // (reduced fidelity: at full fidelity the FE participants' threads have
+    // the cores).
+    std::unique_ptr<BackgroundRows> rows;
+    if (options.background_rows && !full) {
+        rows = std::make_unique<BackgroundRows>(std::make_unique<LaunchModel>(spec, setup.build, extend), x0,
+                                                hook.shuttle_start, std::size_t(n_out + 1));
+        rows->startBooks(integ.getState());
+        rows->restart(integ.getState());
+        rows->row(integ.getState().getTime(), integ.getState().getY(), log.event_energy_loss);
+    } else {
+        rec.record(integ.getState());
+    }
     VtkFrames vtk(options.vtk_dir, options.vtk_interval, coupling ? &*coupling : nullptr);
     vtk.frame(integ.getAdvancedState());
     {
         ProgressLine progress(options.progress, spec.simulation.t_end, wall0);
-        const StepperHooks hooks = launchHooks(m, rec, progress, coupling ? &*coupling : nullptr, log, vtk);
+        const StepperHooks hooks = launchHooks(m, rec, rows.get(), progress, coupling ? &*coupling : nullptr, log, vtk);
+        // A row's failure comes before any failure here after it in time:
+        // finish() rethrows it first.
         try {
             runWithDenseOutput(m.system, integ, spec.simulation.t_end, dt, hooks);
         } catch (const RunError&) {
+            if (rows) rows->finish();
             throw;
         } catch (const std::exception& e) {
+            if (rows) rows->finish();
             throw RunError(fmt::format("integrator: {} at t = {:.4f} s", e.what(), integ.getAdvancedState().getTime()));
+        }
+        if (rows) {
+            rows->finish();
+            rec.absorbRows(rows->recorder());
         }
     }
 

@@ -44,6 +44,11 @@ struct LaunchOptions {
     /// integrated. The same result to round-off at half the FE work; false
     /// integrates every tyre (for tests).
     bool mirror_tyres = true;
+    /// Reduced fidelity: the time series' rows realized and recorded on a
+    /// second thread beside the integrator (BackgroundRows), the same rows;
+    /// false records them in line. Off by default: sweeps and optimisations
+    /// keep the cores busy with cases; `catapult run` turns it on.
+    bool background_rows = false;
 };
 
 /// Simulate the launch; throws RunError when the run fails and InputError

@@ -48,6 +48,7 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
         throw InputError("--vtk: the reduced model has no finite-element meshes to write; use --fidelity full");
     LaunchOptions opt;
     opt.progress = !quiet;
+    opt.background_rows = true;  // one launch: the second core records its rows
     const std::string dir = out.empty()
         ? "results/" + std::filesystem::path(model).stem().string() : out;
     // The meshes go to a folder beside the run folder while the run goes on,

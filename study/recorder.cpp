@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -101,6 +102,20 @@ void Peaks::add(const Snapshot& r) {
         std::max({mlg_deflection_ratio, l.max_deflection / section[1], rr.max_deflection / section[2]});
 }
 
+void Peaks::merge(const Peaks& o) {
+    tail_clearance = std::min(tail_clearance, o.tail_clearance);
+    tail_force = std::max(tail_force, o.tail_force);
+    nlg_force = std::max(nlg_force, o.nlg_force);
+    mlg_force = std::max(mlg_force, o.mlg_force);
+    nlg_stroke = std::max(nlg_stroke, o.nlg_stroke);
+    mlg_stroke = std::max(mlg_stroke, o.mlg_stroke);
+    holdback_force = std::max(holdback_force, o.holdback_force);
+    nlg_deflection_ratio = std::max(nlg_deflection_ratio, o.nlg_deflection_ratio);
+    mlg_deflection_ratio = std::max(mlg_deflection_ratio, o.mlg_deflection_ratio);
+    nlg_force_10ms = o.nlg_force_10ms;
+    mlg_force_10ms = o.mlg_force_10ms;
+}
+
 Recorder::Recorder(const LaunchModel& m, const EnergyAudit& audit, double x0, double shuttle_start,
                    std::size_t rows)
     : m_(m), audit_(audit), x0_(x0), shuttle_start_(shuttle_start) {
@@ -154,6 +169,12 @@ void Recorder::record(const State& st) {
         row.push_back(snap.tail.clearance);
         row.push_back(snap.tail.contact.normal);
     }
+}
+
+void Recorder::absorbRows(Recorder& rows) {
+    if (!series_.rows.empty()) throw std::logic_error("Recorder::absorbRows: this recorder has rows of its own");
+    series_ = std::move(rows.series_);
+    peaks_.merge(rows.peaks_);
 }
 
 void Recorder::step(const State& st) {

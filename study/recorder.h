@@ -47,6 +47,9 @@ struct Peaks {
     void add(const Snapshot& r);
     /// A recorded row (every output interval): the windowed peaks.
     void addRow(double t, const Snapshot& r);
+    /// The peaks of both, those of the steps here and of the rows in
+    /// `rows` (BackgroundRows): the windowed peaks are the rows'.
+    void merge(const Peaks& rows);
 };
 
 class Recorder {
@@ -62,6 +65,11 @@ public:
     /// Throws RunError naming the component and the time when the state has
     /// gone NaN or the fuselage has diverged.
     void check(const SimTK::State& st) const;
+
+    /// The rows recorded by another recorder of the same launch (on the
+    /// row thread, BackgroundRows) become this one's, with their peaks;
+    /// this one has recorded no rows.
+    void absorbRows(Recorder& rows);
 
     const TimeSeries& series() const { return series_; }
     TimeSeries takeSeries() { return std::move(series_); }

@@ -20,6 +20,7 @@ void runWithDenseOutput(const System& system, Integrator& integ, double t_end, d
     const State& adv = integ.getAdvancedState();
     system.realize(adv, Stage::Acceleration);
     State rep = adv;
+    if (hooks.restart) hooks.restart(adv);
     double t0 = adv.getTime();
     Vector y0 = adv.getY(), f0 = adv.getYDot();
     int k = 1;
@@ -68,6 +69,7 @@ void runWithDenseOutput(const System& system, Integrator& integ, double t_end, d
     if (hooks.exchange) {
         exchange();
         rep = adv;
+        if (hooks.restart) hooks.restart(adv);
     } else if (H > 0) {
         boundary = std::min((std::floor(t0 / H + 1e-9) + 1) * H, t_end);
     }
@@ -83,6 +85,7 @@ void runWithDenseOutput(const System& system, Integrator& integ, double t_end, d
             // The handlers changed the state at t0: restart the step data.
             system.realize(adv, Stage::Acceleration);
             rep = adv;
+            if (hooks.restart) hooks.restart(adv);
             y0 = adv.getY();
             f0 = adv.getYDot();
             if (hooks.step) hooks.step(adv);

@@ -23,6 +23,10 @@ struct StepperHooks {
     /// Copy the discrete variables that change at every step (auto-update
     /// variables) from the advanced state to the report state.
     std::function<void(const SimTK::State& advanced, SimTK::State& report)> sync;
+    /// The report state has been restarted as a copy of the advanced state
+    /// (at the start, and after events and exchanges): for a recorder that
+    /// keeps a report state of its own (BackgroundRows).
+    std::function<void(const SimTK::State& advanced)> restart;
     /// Multirate coupling: at the start and then at every boundary the
     /// integrator ends a step exactly on the boundary and exchange() may
     /// change the advanced state's discrete variables there (the held loads

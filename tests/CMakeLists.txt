@@ -57,6 +57,7 @@ catapult_test_suite(verification_tests verification
   test_convergence.cpp
 )
 catapult_test_suite(integration_tests integration
+  test_background_rows.cpp
   test_equilibrium.cpp
   test_launch.cpp
   test_sweep.cpp
