@@ -1,5 +1,6 @@
 #include "study/outputs.h"
 
+#include <charconv>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -56,7 +57,13 @@ void writeRunFolder(const std::string& dir, const LaunchResult& r, const std::st
     for (const auto& row : r.series.rows) {
         for (std::size_t i = 0; i < row.size(); ++i) {
             if (i) csv += ',';
-            csv += fmt::format("{:.9g}", row[i]);
+            // std::to_chars: the same text as printf's %.9g (and fmt's
+            // {:.9g}, used before), formatted in place; fmt::format made a
+            // std::string per value (185 000 of them): the CSV took 6.7 %
+            // of the reduced run (perf), now 4.4 % with the file's writing.
+            char buf[32];
+            const auto res = std::to_chars(buf, buf + sizeof buf, row[i], std::chars_format::general, 9);
+            csv.append(buf, static_cast<std::size_t>(res.ptr - buf));
         }
         csv += '\n';
     }
