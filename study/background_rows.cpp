@@ -82,12 +82,12 @@ void BackgroundRows::row(double t, const Vector& y, double event_loss) {
     pending_.push_back(std::move(j));
 }
 
-void BackgroundRows::flush() {
+void BackgroundRows::flush(std::size_t at_least) {
     bool wake = false;
     {
         std::lock_guard<std::mutex> lock(mutex_);
         if (failed_) std::rethrow_exception(failure_);
-        if (pending_.empty()) return;
+        if (pending_.empty() || pending_.size() < at_least) return;
         if (queue_.empty()) {
             queue_.swap(pending_);
         } else {
@@ -100,7 +100,7 @@ void BackgroundRows::flush() {
 }
 
 void BackgroundRows::finish() {
-    flush();
+    flush(0);
     std::unique_lock<std::mutex> lock(mutex_);
     idle_.wait(lock, [this] { return failed_ || (queue_.empty() && !busy_); });
     if (failed_) std::rethrow_exception(failure_);

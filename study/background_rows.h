@@ -10,8 +10,10 @@
 /// and this thread realizes and records them: with a second core free the
 /// default reduced launch ran in 0.221 s instead of 0.304 s (process 0.265 s
 /// instead of 0.346 s, AMD EPYC, 2 cores). With the other core busy it gains
-/// nothing and cost 6 % more, hence an option (LaunchOptions::background_rows)
-/// for the single launch, not for sweeps that already fill the cores.
+/// nothing (with jobs handed over a step at a time it cost 6 % more; in
+/// batches, BackgroundRows::kBatch, as much as in line), hence an option
+/// (LaunchOptions::background_rows) for the single launch, not for sweeps
+/// that already fill the cores.
 ///
 /// Simbody's System is not safe to realize on two threads at once (its
 /// GeneralForceSubsystem keeps the state being evaluated in a member), so
@@ -78,8 +80,9 @@ public:
     /// A row at the report state's time t with y (the report state's
     /// y); event_loss: the impulsive events' kinetic energy loss so far, J.
     void row(double t, const SimTK::Vector& y, double event_loss);
-    /// Hands the jobs so far to the thread; rethrows a row's failure.
-    void flush();
+    /// Hands the jobs so far to the thread once there are kBatch of them
+    /// (the driver calls it at every step); rethrows a row's failure.
+    void flush() { flush(kBatch); }
     /// Waits for every row; rethrows a row's failure. The rows are then
     /// the recorder's.
     void finish();
@@ -94,6 +97,11 @@ private:
         double t = 0, event_loss = 0;         // Row
         std::vector<double> y;                // Row
     };
+    // Jobs handed over at once: each hand-over may wake the thread, and
+    // with the other core busy a wake-up per step (1461 in the default
+    // launch) cost 6 % of the run in switches; 64 jobs are ~15 rows.
+    static constexpr std::size_t kBatch = 64;
+    void flush(std::size_t at_least);
     void run();
     void apply(Job& job);
     void stop();
