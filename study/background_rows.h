@@ -35,7 +35,6 @@
 /// first failure in time, as when the rows are recorded in line.
 #include <condition_variable>
 #include <exception>
-#include <functional>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -99,7 +98,8 @@ private:
     };
     // Jobs handed over at once: each hand-over may wake the thread, and
     // with the other core busy a wake-up per step (1461 in the default
-    // launch) cost 6 % of the run in switches; 64 jobs are ~15 rows.
+    // launch) cost 6 % of the run in switches; 64 jobs are ~14 steps of
+    // ~3.4 rows and a sync each.
     static constexpr std::size_t kBatch = 64;
     void flush(std::size_t at_least);
     void run();
