@@ -61,10 +61,10 @@ void BackgroundRows::restart(const State& s) {
     pending_.push_back(std::move(j));
 }
 
-void BackgroundRows::sync(const State& adv) {
+void BackgroundRows::sync(StepUpdates updates) {
     Job j;
     j.kind = Job::Kind::Sync;
-    j.updates = StepUpdates::take(*model_, adv);
+    j.updates = std::move(updates);
     pending_.push_back(std::move(j));
 }
 

@@ -74,8 +74,9 @@ public:
     void startBooks(const SimTK::State& s);
     /// The report state restarts from the advanced state s.
     void restart(const SimTK::State& s);
-    /// The advanced state's step updates, to the report state.
-    void sync(const SimTK::State& advanced);
+    /// The advanced state's step updates (taken with the driver's model),
+    /// to the report state.
+    void sync(StepUpdates updates);
     /// A row at the report state's time t with y (the report state's
     /// y); event_loss: the impulsive events' kinetic energy loss so far, J.
     void row(double t, const SimTK::Vector& y, double event_loss);

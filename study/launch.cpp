@@ -112,7 +112,7 @@ StepperHooks launchHooks(const LaunchModel& m, Recorder& rec, BackgroundRows* ro
             rec.step(st);
             rows->flush();
         };
-        hooks.sync = [rows](const State& adv, State&) { rows->sync(adv); };
+        hooks.sync = [&m, rows](const State& adv, State&) { rows->sync(StepUpdates::take(m, adv)); };
         hooks.restart = [rows](const State& adv) { rows->restart(adv); };
     } else {
         hooks.report = [&](const State& st) {
