@@ -238,6 +238,11 @@ print()
 print(f"full-fidelity launch: {wall:.1f} s process wall, {s.get('simulated_time_s')} s simulated")
 print(f"  FE tyres: inflation and calibration {fe_cal:.1f} s, placement {fe_setup:.1f} s, stepping {fe:.1f} s")
 print(f"  Simbody, coupling and outputs       {max(0.0, s.get('wall_time_s', wall) - fe_cal - fe_setup - fe):.1f} s")
+nose, main = s.get("nlg_fe_stepping_wall_time_s"), s.get("mlg_fe_stepping_wall_time_s")
+if nose is not None and main is not None and fe > 0:
+    pin_jobs = s.get("pin_wall_time_s") or 0
+    print(f"  FE stepping per job: nose tyres {nose:.1f} s, main tyres {main:.1f} s, pin {pin_jobs:.1f} s "
+          f"(of the coupling's {fe:.1f} s on two threads: busy {100 * (nose + main + pin_jobs) / (2 * fe):.0f} %)")
 sim = s.get("simulated_time_s") or 0
 if sim > 0:
     print(f"  FE stepping {fe / sim:.1f} s per simulated second (four tyres on two cores)")

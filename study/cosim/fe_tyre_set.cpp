@@ -6,6 +6,7 @@
 
 #include "model/fe_tyres.h"
 #include "study/cosim/worker_pool.h"
+#include "study/wall_clock.h"
 
 namespace catapult::cosim {
 
@@ -192,12 +193,21 @@ bool FeTyreSet::heavy(std::size_t j) const { return !w_[active_[j]].tyre.carried
 
 void FeTyreSet::run(std::size_t j) {
     Wheel& w = w_[active_[j]];
+    const auto w0 = WallClock::now();
     if (w.tyre.carried()) {
         w.wrench = w.tyre.carry(H_, w.m1);
-        return;
+    } else {
+        if (restep_) w.tyre.updateStableStep();
+        w.wrench = w.tyre.advance(H_, w.m0, w.m1);
     }
-    if (restep_) w.tyre.updateStableStep();
-    w.wrench = w.tyre.advance(H_, w.m0, w.m1);
+    w.stepping_wall += secondsSince(w0);
+}
+
+double FeTyreSet::steppingWallTime(std::size_t gear) const {
+    double t = 0;
+    for (const Wheel& w : w_)
+        if (w.gear == gear) t += w.stepping_wall;
+    return t;
 }
 
 void FeTyreSet::hold(State& s, double H, EventSink& events) {

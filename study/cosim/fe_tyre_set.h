@@ -57,6 +57,11 @@ public:
     /// the rim) over the run, s.
     bool canBottom() const;
     double bottomedTime(std::size_t gear) const { return bottomed_time_[gear]; }
+    /// The wall time gear g's tyres took to integrate (or carry) over the
+    /// run so far, s: each integrated tyre's own job, on whichever thread
+    /// ran it (a mirror image costs nothing). Against the coupling's wall
+    /// time it shows how evenly the tyres share the threads.
+    double steppingWallTime(std::size_t gear) const;
 
     int macroStepLimit() const override;
     void prepare(const SimTK::State& s, double H, EventSink& events) override;
@@ -85,6 +90,7 @@ private:
         bool bottomed = false;  // its inside on the rim at the last exchange
         std::string name{};  // "nose tyre 2", for the run's events
         std::string part{};  // "nose_2", its VTK part
+        double stepping_wall = 0;  // its own integration (or carrying) so far, wall s
     };
     void pairMirrorImages(const std::vector<std::string>& keys, const std::vector<fe::Wrench>& at_rest);
     void carryOrThaw(double t_end_step, EventSink& events);

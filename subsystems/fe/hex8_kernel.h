@@ -23,7 +23,9 @@
 // On avx2, with 16 vector registers against AVX-512's 32, about a third of
 // the instructions move spilled values to and from the stack; compile
 // options do not change it (-O3, -fschedule-insns -fsched-pressure, tuning
-// for Zen 3 or Haswell: 84–97). Before the targets, with -march=native for
+// for Zen 3 or Haswell: 84–97; Clang 81.5; 8 lanes in two registers each,
+// with this gather, 195; the damping before the elastic forces, or the
+// corner det F right after the gather, the same or worse). Before the targets, with -march=native for
 // every file: 28.5, 30, 50, and built for x86-64-v3, 59, 71, 128 (8 lanes in
 // two registers each). Alternatives, in alternating runs: a copy of the
 // slice's data into a structure of its lanes before the kernel, instead of
