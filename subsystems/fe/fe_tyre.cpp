@@ -1,5 +1,7 @@
 #include "subsystems/fe/fe_tyre.h"
 
+#include "subsystems/fe/kernels.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -449,11 +451,11 @@ void FeTyre::substep(double dt, const RigidMotion& rim_end) {
     // trapezoid over the step.
     double work = 0;
     for (int i : mesh_.rim_nodes) work -= 0.5 * rimForce(i).dot(rim_end.R * X_W_[i] + rim_end.p - x_[i]);
-    for (std::size_t i = 0; i < n; ++i) {
-        if (is_rim_[i]) continue;
-        v_half_[i] = v_[i] + 0.5 * dt * a_[i];
-        x_[i] += dt * v_half_[i];
-    }
+    // The node updates on the SIMD target in use (kernels.h).
+    const detail::KernelTable& kernels = detail::activeKernels();
+    detail::NodeUpdateJob job{static_cast<int>(n), is_rim_.data(), dt,       x_[0].data(), v_[0].data(),
+                              v_half_[0].data(),   a_[0].data(),   f_damp_[0].data()};
+    kernels.drift(job);
     std::vector<Vector3d>& rim_before = rim_before_;  // no allocation in the step
     for (std::size_t k = 0; k < mesh_.rim_nodes.size(); ++k) rim_before[k] = x_[mesh_.rim_nodes[k]];
     prescribeRim(rim_end);
@@ -464,13 +466,7 @@ void FeTyre::substep(double dt, const RigidMotion& rim_end) {
     status_.time += dt;
     evaluateForces(dt);
     double damping_power = 0, vmax = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        if (is_rim_[i]) continue;
-        damping_power += f_damp_[i].dot(v_half_[i]);
-        v_[i] = v_half_[i] + 0.5 * dt * a_[i];
-        const double v2 = v_[i].squaredNorm();
-        if (!(v2 <= vmax)) vmax = v2;  // a NaN sticks
-    }
+    kernels.kick(job, damping_power, vmax);
     damping_dissipation_ += damping_power * dt;
     for (std::size_t k = 0; k < mesh_.rim_nodes.size(); ++k) {
         const int i = mesh_.rim_nodes[k];

@@ -130,6 +130,21 @@ struct GasFacesJob {
     double* out;         // 3 per node (gradients)
 };
 
+// The central-difference node updates of an FE tyre (FeTyre::substep) over
+// its nodes, the held (rim) ones left alone: drift, v½ = v + ½Δt·a and
+// x += Δt·v½; kick, v = v½ + ½Δt·a, with Σ f_damp·v½ (the damping's power)
+// and the largest |v|² (NaN once any is NaN). 3 doubles per node.
+struct NodeUpdateJob {
+    int nodes;
+    const char* held;       // per node: nonzero for a held node
+    double dt;              // s
+    double* x;              // m
+    double* v;              // m/s
+    double* v_half;         // m/s
+    const double* a;        // m/s²
+    const double* f_damp;   // N (kick)
+};
+
 // The kernels of one target. The gas cavity's face loops are one face at a
 // time (each face gathers four nodes of its own); compiled per target they
 // take the target's multiply-adds: bench_fe's pressure forces and volume of
@@ -143,6 +158,8 @@ struct KernelTable {
     double (*membrane)(const MembraneJob&);
     double (*gas_volume)(const GasFacesJob&);                        // 6V's share
     void (*gas_gradients)(const GasFacesJob&, double (&area2)[3]);   // area2 += Σ(u + v)
+    void (*drift)(const NodeUpdateJob&);
+    void (*kick)(const NodeUpdateJob&, double& damping_power, double& v2_max);
 };
 
 // The scalar instantiation of the same arithmetic, element by element, as the

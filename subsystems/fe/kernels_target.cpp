@@ -77,11 +77,43 @@ void gasGradients(const detail::GasFacesJob& job, double (&area2)[3]) {
     area2[2] += sum.z;
 }
 
+// The node updates (kernels.h), node by node as FeTyre::substep wrote them
+// with Eigen; compiled per target they take its multiply-adds.
+void drift(const detail::NodeUpdateJob& job) {
+    const double h = 0.5 * job.dt;
+    for (int i = 0; i < job.nodes; ++i) {
+        if (job.held[i]) continue;
+        for (int c = 3 * i; c < 3 * i + 3; ++c) {
+            job.v_half[c] = job.v[c] + h * job.a[c];
+            job.x[c] += job.dt * job.v_half[c];
+        }
+    }
+}
+
+void kick(const detail::NodeUpdateJob& job, double& damping_power, double& v2_max) {
+    const double h = 0.5 * job.dt;
+    double power = 0, vmax = 0;
+    for (int i = 0; i < job.nodes; ++i) {
+        if (job.held[i]) continue;
+        const int c = 3 * i;
+        power += job.f_damp[c] * job.v_half[c] + job.f_damp[c + 1] * job.v_half[c + 1] +
+                 job.f_damp[c + 2] * job.v_half[c + 2];
+        double v2 = 0;
+        for (int k = c; k < c + 3; ++k) {
+            job.v[k] = job.v_half[k] + h * job.a[k];
+            v2 += job.v[k] * job.v[k];
+        }
+        if (!(v2 <= vmax)) vmax = v2;  // a NaN sticks
+    }
+    damping_power = power;
+    v2_max = vmax;
+}
+
 #define CATAPULT_FE_STRINGIFY_(x) #x
 #define CATAPULT_FE_STRINGIFY(x) CATAPULT_FE_STRINGIFY_(x)
 
 const detail::KernelTable kTable{CATAPULT_FE_STRINGIFY(CATAPULT_FE_TARGET), simd::kWidth, &hex8Pass, &membranePass,
-                                 &gasVolume, &gasGradients};
+                                 &gasVolume, &gasGradients, &drift, &kick};
 
 }  // namespace
 
