@@ -10,15 +10,19 @@
 namespace catapult::fe::CATAPULT_FE_TARGET {
 namespace {
 
-void hex8Pass(const detail::Hex8Job& job, detail::Hex8Totals& totals) {
-    using simd::Lane;
+// A hex8 pass on lanes T: the target's (simd::Lane), or double for the
+// scalar reference.
+template <class T>
+void hex8PassOn(const detail::Hex8Job& job, detail::Hex8Totals& totals) {
     if (job.elastic && job.damping)
-        onePointPass<true, true, Lane>(job, totals);
+        onePointPass<true, true, T>(job, totals);
     else if (job.elastic)
-        onePointPass<true, false, Lane>(job, totals);
+        onePointPass<true, false, T>(job, totals);
     else if (job.damping)
-        onePointPass<false, true, Lane>(job, totals);
+        onePointPass<false, true, T>(job, totals);
 }
+
+void hex8Pass(const detail::Hex8Job& job, detail::Hex8Totals& totals) { hex8PassOn<simd::Lane>(job, totals); }
 
 double membranePass(const detail::MembraneJob& job) {
     return job.f ? quadPass<true>(job) : quadPass<false>(job);
@@ -125,13 +129,7 @@ const detail::KernelTable& kernelTable() { return kTable; }
 namespace catapult::fe::detail {
 
 void hex8Reference(const Hex8Job& job, Hex8Totals& totals) {
-    using namespace CATAPULT_FE_TARGET;
-    if (job.elastic && job.damping)
-        onePointPass<true, true, double>(job, totals);
-    else if (job.elastic)
-        onePointPass<true, false, double>(job, totals);
-    else if (job.damping)
-        onePointPass<false, true, double>(job, totals);
+    CATAPULT_FE_TARGET::hex8PassOn<double>(job, totals);
 }
 
 double membraneReference(const MembraneJob& job) {
