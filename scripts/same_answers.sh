@@ -10,7 +10,8 @@
 #
 # summary.json is compared without its wall-time keys (*wall_time_s), which
 # no two runs share. Bit-identity holds between builds with the same compiler
-# and flags on the same machine (-march=native picks the kernels' width).
+# and flags on the same machine running the same SIMD target (the kernels'
+# width and multiply-adds: CATAPULT_SIMD, subsystems/fe/simd_target.h).
 #
 #   scripts/same_answers.sh [REV]       exit 0: identical; 1: they differ (what differs is listed)
 #

@@ -83,11 +83,11 @@
 ///   Speed. Force evaluation of 4000 distorted, deformed elements, CPU time
 ///   per element per evaluation over several runs: one-point 175–245 ns,
 ///   F-bar 860–1210 ns (4–5×); damping evaluation 235–265 ns and 1.4–1.5 µs.
-///   The one-point kernels run 8 elements at once in AVX-512 vectors
-///   (hex8.cpp; -O2 -march=native, medians of 5 repetitions alternating with
-///   the scalar kernels on per-element arrays, -O2): forces 28.5 ns (scalar
-///   114 ns), damping 30 ns (136 ns), both in one pass 50 ns (226 ns); F-bar
-///   forces 825 ns, damping 1.02 µs.
+///   The one-point kernels run as many elements at once as the SIMD target's
+///   registers hold (hex8_kernel.h, kernels.h; 8 on AVX-512, medians of 5
+///   repetitions): forces 30 ns (the scalar kernels on per-element arrays
+///   114 ns), damping 33.5 ns (136 ns), both in one pass 53 ns (226 ns); on
+///   AVX2 47, 54, 84 ns; F-bar forces 825 ns, damping 1.02 µs.
 ///   Default: OnePointHourglass, more accurate and 4–5× faster as scalar code
 ///   (about 30× vectorised). F-bar is kept as a check on the hourglass
 ///   treatment (e.g. for badly distorted elements, where the brick-derived

@@ -25,9 +25,10 @@
 // options do not change it (-O3, -fschedule-insns -fsched-pressure, tuning
 // for Zen 3 or Haswell: 84–97; Clang 81.5; 8 lanes in two registers each,
 // with this gather, 195; the damping before the elastic forces, or the
-// corner det F right after the gather, the same or worse). Before the targets, with -march=native for
-// every file: 28.5, 30, 50, and built for x86-64-v3, 59, 71, 128 (8 lanes in
-// two registers each). Alternatives, in alternating runs: a copy of the
+// corner det F right after the gather, the same or worse). Before the
+// targets, with -march=native for every file: 28.5, 30, 50, and built for
+// x86-64-v3, 59, 71, 128 (8 lanes in two registers each, the lanes gathered
+// value by value). Alternatives, in alternating runs: a copy of the
 // slice's data into a structure of its lanes before the kernel, instead of
 // reading the data where it is used (simd::SliceOf), 129 and 71 for the first
 // two on avx2; on AVX-512 the lanes built and taken apart value by value

@@ -25,9 +25,9 @@
 /// rank-sufficient in-plane stiffness with no tuning parameter, an energy whose
 /// exact gradient is the force, and costs little: the Gauss sum is folded into
 /// one 6×6 matrix per element at construction (detail::MembraneKernelData), and
-/// the kernels run 8 elements at once in AVX-512 vectors, 7.5 ns per element
-/// for the forces and energy (membrane.cpp), small beside the hexahedra the
-/// membrane sits on.
+/// the kernels run as many elements at once as the SIMD target's registers
+/// hold, 6.4 ns per element for the forces and energy on AVX-512, 8.6 on AVX2
+/// (membrane_kernel.h), small beside the hexahedra the membrane sits on.
 ///
 /// Lumped mass: row sum of the consistent mass, m_a = ρ·t·Σ_gp N_a·dA.
 /// Stable step (Eq. 5 for a membrane): Δt = L/c with the plane-stress wave
