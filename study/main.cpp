@@ -30,9 +30,9 @@
 #include "study/outputs.h"
 #include "study/study_file.h"
 #include "study/sweep.h"
+#include "subsystems/fe/simd_target.h"
 #ifdef CATAPULT_HAVE_MPI
 #include "study/sweep_mpi.h"
-#include "subsystems/fe/simd_target.h"
 #endif
 
 namespace {
