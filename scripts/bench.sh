@@ -76,7 +76,7 @@ def ratio(a, b):
 
 
 print()
-print(f"machine: {summary.get('cpu', 'unknown')}; FE kernels built for {summary.get('simd_target', 'unknown')}")
+print(f"machine: {summary.get('cpu', 'unknown')}; FE kernels ran on SIMD target {summary.get('simd_target', 'unknown')}")
 print("from summary.json of the last run:")
 for key in ("wall_time_s", "steps", "realizations", "simulated_time_s"):
     print(f"  {key:<18} {show(number(key))}")
