@@ -378,12 +378,14 @@ TEST(Cli, FullFidelityRunsWithFeTyresAndWritesTheirMeshes) {
     EXPECT_EQ(s["fidelity"], "full");
     EXPECT_GT(s["fe_step_s"].get<double>(), 0.0);
     // Each gear's tyre jobs took time, and together no more than the
-    // coupling's two threads had (nose, main and pin jobs run inside it).
+    // coupling's two threads had: every job is timed inside an exchange,
+    // on one of the two threads, so the jobs' times fit in twice the
+    // exchanges' (with their preparing and holding besides, strictly).
     const double nose = s["nlg_fe_stepping_wall_time_s"].get<double>();
     const double main = s["mlg_fe_stepping_wall_time_s"].get<double>();
     EXPECT_GT(nose, 0.0);
     EXPECT_GT(main, 0.0);
-    EXPECT_LE(nose + main + s["pin_wall_time_s"].get<double>(), 2.0 * s["fe_wall_time_s"].get<double>() * 1.001);
+    EXPECT_LT(nose + main + s["pin_wall_time_s"].get<double>(), 2.0 * s["fe_wall_time_s"].get<double>());
     // The meshes: one .pvd listing the four tyres at every output.
     std::ifstream pvd(dir / "vtk" / "tyres.pvd");
     ASSERT_TRUE(pvd.good());

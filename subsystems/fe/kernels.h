@@ -1,7 +1,9 @@
 #pragma once
-// Internal to the FE library: the interface of its vectorised kernels (the
-// hex8 one-point forces, hex8.cpp, and the membrane, membrane.cpp), which are
-// compiled once per instruction set and chosen at run time (simd_target.h).
+// Internal to the FE library: the interface of its kernels compiled once per
+// instruction set and chosen at run time (simd_target.h): the vectorised hex8
+// one-point forces (hex8.cpp) and membrane (membrane.cpp), and the gas
+// cavity's face loops (gas_cavity.cpp) and the tyres' node updates
+// (fe_tyre.cpp), which take the target's multiply-adds.
 //
 // The element arithmetic is written once, on a lane type T (hex8_kernel.h,
 // membrane_kernel.h): double for one element, or a vector of W doubles (a
