@@ -40,6 +40,7 @@ fe::FeTyreParams feTyreParams(const ModelSpec& spec, std::size_t gear) {
     p.bead_height = f.bead_height;
     p.bead_rubber = f.bead_rubber;
     p.step_safety = spec.simulation.fe_step_safety;
+    p.subcycle_bead = spec.simulation.fe_subcycle_beads;
     p.gravity = spec.deck.gravity;
     return p;
 }
@@ -117,12 +118,12 @@ std::vector<double> calibrationFractions(double depth) {
 std::string feTyreKey(const fe::FeTyreParams& p) {
     const fe::TyreGeometry& g = p.geometry;
     return fmt::format(
-        "{} {} {} {} {} {} {} {} {} {} | {} {} {} {} {} | {} {} {} {} | {} {} {} {} {} {} {} {} {} | {} {} | {} {} {} {} {}",
+        "{} {} {} {} {} {} {} {} {} {} | {} {} {} {} {} | {} {} {} {} | {} {} {} {} {} {} {} {} {} {} | {} {} | {} {} {} {} {}",
         g.outer_radius, g.rim_radius, g.section_width, g.rim_width, g.tread_thickness, g.carcass_thickness,
         g.bead_thickness, g.elements_around, g.elements_across, g.elements_through, p.rubber.A, p.rubber.B,
         p.rubber.nu, p.rubber.density, p.rubber_damping, p.fabric.youngs_modulus, p.fabric.poisson_ratio,
         p.fabric.thickness, p.fabric.density, p.inflation_pressure, p.ambient_pressure, p.friction,
-        p.penalty_scale, p.stiffening, p.contact_thickness, p.contact_damping, p.step_safety, p.gravity,
+        p.penalty_scale, p.stiffening, p.contact_thickness, p.contact_damping, p.step_safety, p.subcycle_bead, p.gravity,
         p.flange_height, p.flange_thickness, p.bead_height, p.bead_rubber.A, p.bead_rubber.B, p.bead_rubber.nu,
         p.bead_rubber.density);
 }

@@ -509,6 +509,9 @@ private:
         const std::optional<std::string> fidelity = e ? reader<SimulationSpec>(*e).choice("fidelity") : std::nullopt;
         const std::string f = fidelity.value_or(schema::binding<SimulationSpec>().element.attribute("fidelity")->default_choice);
         s.fidelity = f == "full" ? Fidelity::Full : Fidelity::Reduced;
+        const std::optional<std::string> sub = e ? reader<SimulationSpec>(*e).choice("fe_subcycling") : std::nullopt;
+        s.fe_subcycle_beads =
+            sub.value_or(schema::binding<SimulationSpec>().element.attribute("fe_subcycling")->default_choice) == "beads";
     }
 
     // --- Cross-field rules ------------------------------------------------

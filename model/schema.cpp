@@ -766,6 +766,7 @@ const Binding<SimulationSpec>& binding<SimulationSpec>() {
             .real("coupling_step", &S::coupling_step, "ms", gt(0), le(10), "macro step H of the FE-multibody coupling (full fidelity)")
             .real("fe_step_safety", &S::fe_step_safety, "", gt(0), le(1), "FE time step over the stable step of Eq. 5 (full fidelity)")
             .choice("fidelity", {"reduced", "full"}, "reduced", "reduced: analytic tyres, lumped release element; full: FE")
+            .choice("fe_subcycling", {"beads", "off"}, "beads", "beads: each FE tyre's stiff bead region at its own shorter stable step inside the rest's (multiple time stepping); off: one step for every element")
             .build();
     return b;
 }

@@ -145,6 +145,9 @@ struct SimulationSpec {
     double max_step = 5e-3;           ///< s
     double coupling_step = 1e-4;      ///< macro step H of the FE–multibody coupling, s
     double fe_step_safety = 0.9;      ///< the FE step over its stable step (Eq. 5)
+    /// The tyres' bead regions at their own shorter step inside the rest's
+    /// (fe::FeTyreParams::subcycle_bead); `fe_subcycling`.
+    bool fe_subcycle_beads = true;
     Fidelity fidelity = Fidelity::Reduced;
 };
 

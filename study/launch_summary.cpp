@@ -67,6 +67,10 @@ void addEnergy(Summary& S, const EnergyBooks& eb, double balance0) {
 void addFe(Summary& S, const cosim::FeTyreSet& tyres, const cosim::FePinLink& link, const EnergyBooks& eb) {
     S["fe_energy_J"] = eb.fe;
     S["fe_step_s"] = tyres.step();
+    S["nlg_fe_step_s"] = tyres.step(0);
+    S["mlg_fe_step_s"] = tyres.step(1);
+    S["nlg_fe_bead_step_s"] = tyres.beadStep(0);
+    S["mlg_fe_bead_step_s"] = tyres.beadStep(1);
     S["nlg_fe_stepping_wall_time_s"] = tyres.steppingWallTime(0);
     S["mlg_fe_stepping_wall_time_s"] = tyres.steppingWallTime(1) + tyres.steppingWallTime(2);
     S["nlg_bottomed_time_s"] = tyres.canBottom() ? std::optional<double>(tyres.bottomedTime(0)) : std::nullopt;

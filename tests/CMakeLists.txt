@@ -64,6 +64,7 @@ catapult_test_suite(fe_verification_tests verification
   fe/test_fe_tyre.cpp
   fe/test_tyre_deep_press.cpp
   fe/test_tyre_relation.cpp
+  fe/test_tyre_subcycling.cpp
   test_pin_calibration.cpp
 )
 catapult_test_suite(verification_tests verification
@@ -86,6 +87,11 @@ catapult_test_suite(fe_integration_tests integration
 # launches of minutes), run by scripts/test.sh with the rest; -LE slow skips it.
 catapult_test_suite(table2_fidelity_tests slow
   test_table2_fidelity.cpp
+)
+# The FE tyres' bead regions subcycled against one step for every element,
+# on whole full-fidelity launches (slow, like the Table 2 launches).
+catapult_test_suite(subcycling_launch_tests slow
+  test_subcycling_launch.cpp
 )
 catapult_test_suite(cli_tests cli
   test_cli.cpp

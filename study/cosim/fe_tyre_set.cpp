@@ -149,6 +149,18 @@ void FeTyreSet::attach(const LaunchModel& m, State& s) {
 
 double FeTyreSet::step() const { return w_.empty() ? 0.0 : w_.front().tyre.step(); }
 
+double FeTyreSet::step(std::size_t gear) const {
+    for (const Wheel& w : w_)
+        if (w.gear == gear) return w.tyre.step();
+    return 0.0;
+}
+
+double FeTyreSet::beadStep(std::size_t gear) const {
+    for (const Wheel& w : w_)
+        if (w.gear == gear) return w.tyre.beadStep();
+    return 0.0;
+}
+
 bool FeTyreSet::canBottom() const {
     for (const Wheel& w : w_)
         if (w.tyre.params().flange_height > 0) return true;

@@ -52,6 +52,10 @@ public:
     void attach(const LaunchModel& m, SimTK::State& s);
     /// The stable step of the first tyre, s (the run's summary).
     double step() const;
+    /// The step of gear g's first tyre (with its bead region subcycled, the
+    /// rest's), and its bead region's step, s, at the last estimate.
+    double step(std::size_t gear) const;
+    double beadStep(std::size_t gear) const;
     /// Whether the tyres can bottom on their rims (they have flanges to
     /// bottom on), and how long a tyre of gear g was bottomed (its inside on
     /// the rim) over the run, s.

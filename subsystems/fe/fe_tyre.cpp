@@ -164,8 +164,32 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     g.ambient_pressure = p.ambient_pressure;
     gas_.emplace(mesh_.inner_quads, mesh_.rim_quads, x_, g);
 
+    if (p.subcycle_bead && bead_hex_) {
+        split_ = true;
+        std::vector<char> in_bead(n, 0);
+        for (int e : bead_elements_)
+            for (int i : mesh_.hexahedra[e]) in_bead[i] = 1;
+        not_slow_ = is_rim_;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!in_bead[i]) continue;
+            bead_nodes_.push_back(static_cast<int>(i));
+            if (!is_rim_[i]) {
+                fast_nodes_.push_back(static_cast<int>(i));
+                not_slow_[i] = 1;
+            }
+        }
+        a_fast_.assign(n, Vector3d::Zero());
+        f_fast_int_.assign(n, Vector3d::Zero());
+        f_fast_damp_.assign(n, Vector3d::Zero());
+        v_half_fast_.assign(n, Vector3d::Zero());
+        x_fast_start_.resize(fast_nodes_.size());
+        a_slow_start_.resize(fast_nodes_.size());
+    }
     dt_crit_ = estimateCriticalStep();
     dt_ = p.step_safety * dt_crit_;
+    // The contacts' penalties are sized for the whole tyre's first step
+    // (Eq. 14's Δt_k), subcycled or not: the same springs either way.
+    penalty_step_ = dt_;
 
     DeckContactParams c;
     c.deck = p.deck;
@@ -178,6 +202,7 @@ FeTyre::FeTyre(const FeTyreParams& p, const RigidMotion& at)
     c.poisson_ratio = p.rubber.nu;
     contact_.emplace(mesh_.deck_nodes, x_, c);
     if (p.flange_height > 0) rim_contact_.emplace(tyreRimContact(mesh_, rimContour(p, dt_)));
+    if (split_) estimatePartSteps();
     evaluateForces(dt_);
 
     // The node at each node's mirror position about the mid-plane z = 0 of
@@ -254,14 +279,41 @@ void FeTyre::mirrorFrom(const FeTyre& other) {
     relax_damping_ = other.relax_damping_;
     carried_ = other.carried_;
     power_estimates_ = other.power_estimates_;
+    part_estimates_ = other.part_estimates_;
     status_ = other.status_;
+    if (split_) {
+        for (std::size_t i = 0; i < x_.size(); ++i) {
+            const int j = mirror_node_[i];
+            a_fast_[i] = M * other.a_fast_[j];
+            f_fast_int_[i] = M * other.f_fast_int_[j];
+            f_fast_damp_[i] = M * other.f_fast_damp_[j];
+            v_half_fast_[i] = M * other.v_half_fast_[j];
+        }
+        auto reflectedMode = [&](const std::vector<Vector3d>& from, std::vector<Vector3d>& to) {
+            if (from.size() != x_.size()) return;
+            to.resize(x_.size());
+            for (std::size_t i = 0; i < x_.size(); ++i) to[i] = M * from[mirror_node_[i]];
+        };
+        reflectedMode(other.mode_slow_, mode_slow_);
+        reflectedMode(other.mode_fast_, mode_fast_);
+        fast_result_ = other.fast_result_;
+        split_valid_ = other.split_valid_;
+        slow_dt_ = other.slow_dt_;
+        slow_crit_ = other.slow_crit_;
+        fast_dt_ = other.fast_dt_;
+        fast_crit_ = other.fast_crit_;
+    }
 }
 
 // Power iteration on M⁻¹K of the free nodes: K·q by central differences of
-// the internal and pressure forces, the Rayleigh quotient for λ.
-double FeTyre::estimateCriticalStep() {
+// the internal and pressure forces, the Rayleigh quotient for λ. For a part
+// (subcycling): the slow part's elements (all but the bead region's, the gas
+// with them) with every free node free, or the bead region's alone with
+// only its own free nodes free.
+double FeTyre::estimateCriticalStep(Part part) {
     const std::size_t n = x_.size();
-    std::vector<Vector3d>& q = mode_;
+    std::vector<Vector3d>& q = part == Part::Whole ? mode_ : part == Part::Slow ? mode_slow_ : mode_fast_;
+    auto held = [&](std::size_t i) { return is_rim_[i] || (part == Part::Fast && !not_slow_[i]); };
     // Work arrays kept between calls: no allocation after the first.
     std::vector<Vector3d>&xp = pi_x_, &fp = pi_f_, &f0 = pi_f0_, &pe = pi_pe_;
     xp.resize(n);
@@ -272,18 +324,21 @@ double FeTyre::estimateCriticalStep() {
     // A random start holds every mode. A warm start (the last mode) gets a
     // random part of 1 % of it as well, so that a new stiffest mode elsewhere
     // in the tyre (under the contact patch as the load grows) is found too.
-    std::mt19937 rng(12345 + power_estimates_++);
+    // (The parts' estimates count their own, so that a subcycled tyre's
+    // whole-tyre estimates are those of the same tyre at one step.)
+    std::mt19937 rng(part == Part::Whole ? 12345 + power_estimates_++ : 54321 + part_estimates_++);
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     if (!warm) q.assign(n, Vector3d::Zero());
     double qmax0 = 0;
     for (const Vector3d& qi : q) qmax0 = std::max(qmax0, qi.norm());
     const double seed = warm ? 0.01 * qmax0 : 1.0;
     for (std::size_t i = 0; i < n; ++i)
-        if (!is_rim_[i]) q[i] += seed * Vector3d(u(rng), u(rng), u(rng));
+        if (!held(i)) q[i] += seed * Vector3d(u(rng), u(rng), u(rng));
     auto forces = [&](const std::vector<Vector3d>& x, std::vector<Vector3d>& f) {
         std::fill(f.begin(), f.end(), Vector3d::Zero());
-        hex_.accumulateInternalForces(x, f);
-        if (bead_hex_) bead_hex_->accumulateInternalForces(x, f);
+        if (part != Part::Fast) hex_.accumulateInternalForces(x, f);
+        if (bead_hex_ && part != Part::Slow) bead_hex_->accumulateInternalForces(x, f);
+        if (part == Part::Fast) return;
         membrane_.addInternalForces(x, f);
         std::fill(pe.begin(), pe.end(), Vector3d::Zero());
         gas_->addPressureForces(x, pe);
@@ -320,7 +375,7 @@ double FeTyre::estimateCriticalStep() {
         for (std::size_t i = 0; i < n; ++i) {
             const Vector3d Kq = (fp[i] - f0[i]) / h;
             qKq += q[i].dot(Kq);
-            q[i] = is_rim_[i] ? Vector3d::Zero() : Vector3d(Kq * inv_m_[i]);
+            q[i] = held(i) ? Vector3d::Zero() : Vector3d(Kq * inv_m_[i]);
         }
         const double previous = lambda;
         lambda = qKq;  // q is M-normalised
@@ -328,6 +383,11 @@ double FeTyre::estimateCriticalStep() {
         if (it >= min_iterations && std::abs(lambda - previous) < 1e-5 * lambda) break;
     }
     if (!(lambda > 0)) throw std::runtime_error(p_.name + ": the stable step estimate failed");
+    // The slow part's step carries the deck's and the rim's penalty springs
+    // as well (k = n_p·m/Δt_k², up to ε·k as they stiffen; Eqs. 11, 13):
+    // λ of the sum is at most the sum of the λs. (They are far below the
+    // whole tyre's λ, and its estimate leaves them out.)
+    if (part == Part::Slow) lambda += p_.penalty_scale * std::max(1.0, p_.stiffening) / (penalty_step_ * penalty_step_);
     // With stiffness-proportional damping β the highest mode has the damping
     // ratio ξ = β·ω/2, and the central difference is stable up to
     // Δt = (2/ω)·(√(1 + ξ²) − ξ) (Belytschko, Liu & Moran, Nonlinear Finite
@@ -349,6 +409,30 @@ void FeTyre::exciteHighestMode(double speed) {
 void FeTyre::updateStableStep() {
     dt_crit_ = estimateCriticalStep();
     dt_ = p_.step_safety * dt_crit_;
+    if (split_) estimatePartSteps();
+}
+
+// The splitting rings (the fast nodes see the slow part's forces a little
+// late: a negative damping of the order of the slow step), and the rubber's
+// hysteresis damps it. Measured on the default main tyre rolling under 100 kN
+// at 5 m/s for 150 ms: with slow steps of 44 β and more (β = 0.5, 0.2 µs
+// and 0) the subcycled integration diverged within 55 ms; at 21 β (β = 1 µs)
+// and below it held, its energy books closing as the one step's do. So the
+// slow step is at most kSlowStepPerDamping·β, and never shorter than the
+// whole tyre's step (there subcycling is the one step: one sub-step each).
+constexpr double kSlowStepPerDamping = 10.0;
+
+void FeTyre::estimatePartSteps() {
+    slow_crit_ = estimateCriticalStep(Part::Slow);
+    fast_crit_ = estimateCriticalStep(Part::Fast);
+    slow_dt_ = std::max(dt_, std::min(p_.step_safety * slow_crit_, kSlowStepPerDamping * p_.rubber_damping));
+    fast_dt_ = slow_dt_ > dt_ ? std::min(slow_dt_, p_.step_safety * fast_crit_) : dt_;
+}
+
+void FeTyre::setStepFraction(double fraction) {
+    dt_ = fraction * dt_crit_;
+    slow_dt_ = std::max(dt_, std::min(fraction * slow_crit_, kSlowStepPerDamping * p_.rubber_damping));
+    fast_dt_ = slow_dt_ > dt_ ? std::min(slow_dt_, fraction * fast_crit_) : dt_;
 }
 
 double FeTyre::rubberElementStep() const {
@@ -391,7 +475,25 @@ void FeTyre::prescribeRim(const RigidMotion& m) {
 
 Vector3d FeTyre::rimForce(int i) const { return f_ext_[i] - f_int_[i] - f_damp_[i]; }
 
-void FeTyre::evaluateForces(double dt) {
+void FeTyre::throwIfInverted(const Hex8ForceResult& r) const {
+    if (r.min_det_F > 0.0) return;
+    std::ostringstream m;
+    // What the tyre was doing: its load and how far its wheel had come
+    // down (the centre's height over the flat deck), in its section height.
+    const double section = p_.geometry.outer_radius - p_.geometry.rim_radius;
+    const double pressed = (p_.geometry.outer_radius - rim_.p.z()) / section;
+    m << p_.name << ": rubber element " << r.min_det_F_element << " inverted (det F = " << r.min_det_F
+      << ") at t = " << status_.time << " s, carrying " << std::fixed << std::setprecision(1)
+      << 1e-3 * status_.deck_load << " kN on the deck with its wheel down by " << std::setprecision(0)
+      << 100.0 * pressed << " % of its section height"
+      << (pressed > 0.6 ? " (crushed towards its rim: more load than the tyre carries)" : "");
+    throw std::runtime_error(m.str());
+}
+
+// Part::Slow: every force but the bead region's (subcycling), its last
+// evaluation (fast_result_) standing in for it in the strain energy and the
+// smallest det F.
+void FeTyre::evaluateForces(double dt, Part part) {
     const std::size_t n = x_.size();
     std::fill(f_int_.begin(), f_int_.end(), Vector3d::Zero());
     std::fill(f_ext_.begin(), f_ext_.end(), Vector3d::Zero());
@@ -400,29 +502,21 @@ void FeTyre::evaluateForces(double dt) {
     Hex8ForceResult r = hex_.accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_);
     if (r.min_det_F_element >= 0) r.min_det_F_element = rubber_elements_[r.min_det_F_element];
     if (bead_hex_) {
-        const Hex8ForceResult b = bead_hex_->accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_);
+        Hex8ForceResult b = fast_result_;
+        if (part == Part::Whole) {
+            b = bead_hex_->accumulateForces(x_, v_half_, p_.rubber_damping, f_int_, f_damp_);
+            if (b.min_det_F_element >= 0) b.min_det_F_element = bead_elements_[b.min_det_F_element];
+        }
         r.strain_energy += b.strain_energy;
         if (b.min_det_F < r.min_det_F) {
             r.min_det_F = b.min_det_F;
-            r.min_det_F_element = bead_elements_[b.min_det_F_element];
+            r.min_det_F_element = b.min_det_F_element;
         }
     }
     strain_energy_ = r.strain_energy + membrane_.addInternalForces(x_, f_int_);
     status_.min_det_F = r.min_det_F;
     status_.min_det_F_element = r.min_det_F_element;
-    if (r.min_det_F <= 0.0) {
-        std::ostringstream m;
-        // What the tyre was doing: its load and how far its wheel had come
-        // down (the centre's height over the flat deck), in its section height.
-        const double section = p_.geometry.outer_radius - p_.geometry.rim_radius;
-        const double pressed = (p_.geometry.outer_radius - rim_.p.z()) / section;
-        m << p_.name << ": rubber element " << r.min_det_F_element << " inverted (det F = " << r.min_det_F
-          << ") at t = " << status_.time << " s, carrying " << std::fixed << std::setprecision(1)
-          << 1e-3 * status_.deck_load << " kN on the deck with its wheel down by " << std::setprecision(0)
-          << 100.0 * pressed << " % of its section height"
-          << (pressed > 0.6 ? " (crushed towards its rim: more load than the tyre carries)" : "");
-        throw std::runtime_error(m.str());
-    }
+    throwIfInverted(r);
     if (relax_damping_ > 0)
         for (std::size_t i = 0; i < n; ++i)
             if (!is_rim_[i]) f_damp_[i] += relax_damping_ * m_[i] * v_half_[i];
@@ -443,6 +537,43 @@ void FeTyre::evaluateForces(double dt) {
     // are the wheel's, and its a_ is not used).
     const Vector3d gravity(0, 0, -p_.gravity);
     for (std::size_t i = 0; i < n; ++i) a_[i] = (f_ext_[i] - f_int_[i] - f_damp_[i]) * inv_m_[i] + gravity;
+    split_valid_ = false;
+}
+
+// The bead region's forces at x_ with the sub-step velocities v_half_fast_,
+// into f_fast_int_ and f_fast_damp_, and its free nodes' accelerations.
+void FeTyre::evaluateBead() {
+    for (int i : bead_nodes_) {
+        f_fast_int_[i].setZero();
+        f_fast_damp_[i].setZero();
+    }
+    fast_result_ = bead_hex_->accumulateForces(x_, v_half_fast_, p_.rubber_damping, f_fast_int_, f_fast_damp_);
+    if (fast_result_.min_det_F_element >= 0)
+        fast_result_.min_det_F_element = bead_elements_[fast_result_.min_det_F_element];
+    if (fast_result_.min_det_F < status_.min_det_F) {
+        status_.min_det_F = fast_result_.min_det_F;
+        status_.min_det_F_element = fast_result_.min_det_F_element;
+    }
+    throwIfInverted(fast_result_);
+    for (int i : fast_nodes_) a_fast_[i] = -(f_fast_int_[i] + f_fast_damp_[i]) * inv_m_[i];
+}
+
+// After a whole evaluation (the state set from outside advance()): its forces
+// split into the bead region's and the rest, without stepping the contacts
+// again.
+void FeTyre::splitForces() {
+    for (int i : bead_nodes_) v_half_fast_[i] = v_half_[i];
+    const double min_det = status_.min_det_F;
+    const int min_element = status_.min_det_F_element;
+    evaluateBead();
+    status_.min_det_F = min_det;
+    status_.min_det_F_element = min_element;
+    for (int i : bead_nodes_) {
+        f_int_[i] -= f_fast_int_[i];
+        f_damp_[i] -= f_fast_damp_[i];
+    }
+    for (int i : fast_nodes_) a_[i] -= a_fast_[i];
+    split_valid_ = true;
 }
 
 void FeTyre::substep(double dt, const RigidMotion& rim_end) {
@@ -485,6 +616,7 @@ void FeTyre::substep(double dt, const RigidMotion& rim_end) {
 
 Wrench FeTyre::advance(double H, const RigidMotion& m0, const RigidMotion& m1) {
     if (carried_) throw std::logic_error(p_.name + ": advance() on a frozen tyre (thaw it first)");
+    if (split_) return advanceSubcycled(H, m0, m1);
     const int steps = std::max(1, static_cast<int>(std::ceil(H / dt_ - 1e-9)));
     const double h = H / steps;
     Wrench mean;
@@ -499,6 +631,133 @@ Wrench FeTyre::advance(double H, const RigidMotion& m0, const RigidMotion& m1) {
         if (rim_contact_) {  // the flanges' and the seat's reaction, about the same centre
             mean.force += rim_reaction_.force_on_rim;
             mean.moment += rim_reaction_.moment_on_rim;
+        }
+    }
+    mean.force /= steps;
+    mean.moment /= steps;
+    return mean;
+}
+
+// The load of the tyre on the wheel now, about the centre of m: the bead
+// region's forces on the bead nodes, or the rest's with the rim contact's.
+Wrench FeTyre::rimWrench(const RigidMotion& m, bool bead_part) const {
+    Wrench w;
+    for (int i : mesh_.rim_nodes) {
+        const Vector3d F = bead_part ? Vector3d(-(f_fast_int_[i] + f_fast_damp_[i])) : rimForce(i);
+        w.force += F;
+        w.moment += (x_[i] - m.p).cross(F);
+    }
+    if (!bead_part && rim_contact_) {
+        w.force += rim_reaction_.force_on_rim;
+        w.moment += rim_reaction_.moment_on_rim;
+    }
+    return w;
+}
+
+// Multiple time stepping (r-RESPA's impulse form; Tuckerman, Berne & Martyna
+// 1992): over each step h of the slow part, its forces kick every free node
+// by h/2 at both ends; between, the bead region's free nodes take k velocity
+// Verlet sub-steps of h/k under the bead region's forces, with the bead nodes
+// on the rim's path, while the slow nodes drift. It is the central difference
+// when k = 1. The mean wrench is taken as advance()'s at one step is, from
+// the loads at the ends of the steps: the slow part's at the ends of its
+// steps, the bead region's at the ends of its sub-steps. The rim's work is
+// the trapezoid of each part's load over its own steps.
+Wrench FeTyre::advanceSubcycled(double H, const RigidMotion& m0, const RigidMotion& m1) {
+    if (!split_valid_) splitForces();
+    const std::size_t n = x_.size();
+    const int steps = std::max(1, static_cast<int>(std::ceil(H / slow_dt_ - 1e-9)));
+    const double h = H / steps;
+    const int sub = std::max(1, static_cast<int>(std::ceil(h / fast_dt_ - 1e-9)));
+    const double hf = h / sub;
+    const detail::KernelTable& kernels = detail::activeKernels();
+    detail::NodeUpdateJob slow{static_cast<int>(n), not_slow_.data(), h,       x_[0].data(), v_[0].data(),
+                               v_half_[0].data(),   a_[0].data(),     f_damp_[0].data()};
+    std::vector<Vector3d>& rim_before = rim_before_;
+    Wrench mean;
+    for (int k = 1; k <= steps; ++k) {
+        // The slow part's first half kick: the slow nodes drift the whole
+        // step on it. The fast nodes take its present value as a constant
+        // force through the sub-steps instead, and the change over the step
+        // as the last half kick: the same impulse, h·(a₀ + a₁)/2, but only
+        // the change comes as a kick (a stiff, damped bead region holding a
+        // large static load would otherwise ring at the step's rate).
+        kernels.drift(slow);
+        for (std::size_t j = 0; j < fast_nodes_.size(); ++j) {
+            const int i = fast_nodes_[j];
+            a_slow_start_[j] = a_[i];
+            x_fast_start_[j] = x_[i];
+        }
+        for (std::size_t r = 0; r < mesh_.rim_nodes.size(); ++r) rim_before[r] = x_[mesh_.rim_nodes[r]];
+        double work = 0, fast_power = 0;
+        // The bead region's sub-steps.
+        Wrench fast_sum;
+        for (int j = 1; j <= sub; ++j) {
+            const RigidMotion mj = interpolate(m0, m1, H, (k - 1 + double(j) / sub) / steps);
+            for (std::size_t q = 0; q < fast_nodes_.size(); ++q) {
+                const int i = fast_nodes_[q];
+                v_[i] += 0.5 * hf * (a_fast_[i] + a_slow_start_[q]);
+                v_half_fast_[i] = v_[i];
+                x_[i] += hf * v_[i];
+            }
+            // The bead nodes onto the rim's path; the bead region's work on
+            // the rim over the sub-step by the trapezoid.
+            for (int i : mesh_.rim_nodes) {
+                const Vector3d to = mj.R * X_W_[i] + mj.p;
+                work -= 0.5 * (-(f_fast_int_[i] + f_fast_damp_[i])).dot(to - x_[i]);
+                v_half_fast_[i] = (to - x_[i]) / hf;
+            }
+            prescribeRim(mj);
+            status_.time += hf;
+            evaluateBead();
+            for (int i : mesh_.rim_nodes) work -= 0.5 * (-(f_fast_int_[i] + f_fast_damp_[i])).dot(hf * v_half_fast_[i]);
+            double power = 0;
+            for (std::size_t q = 0; q < fast_nodes_.size(); ++q) {
+                const int i = fast_nodes_[q];
+                power += f_fast_damp_[i].dot(v_half_fast_[i]);
+                v_[i] += 0.5 * hf * (a_fast_[i] + a_slow_start_[q]);
+            }
+            fast_power += power * hf;
+            const Wrench fast1 = rimWrench(mj, true);
+            fast_sum.force += fast1.force;
+            fast_sum.moment += fast1.moment;
+        }
+        // The step's mean velocities of the fast and the bead nodes, for the
+        // slow part's damping and contacts.
+        for (std::size_t j = 0; j < fast_nodes_.size(); ++j) {
+            const int i = fast_nodes_[j];
+            v_half_[i] = (x_[i] - x_fast_start_[j]) / h;
+        }
+        for (std::size_t r = 0; r < mesh_.rim_nodes.size(); ++r) {
+            const int i = mesh_.rim_nodes[r];
+            v_half_[i] = (x_[i] - rim_before[r]) / h;
+            work -= 0.5 * rimForce(i).dot(x_[i] - rim_before[r]);  // the slow part's, before
+        }
+        evaluateForces(h, Part::Slow);
+        split_valid_ = true;
+        double power = 0, vmax = 0;
+        kernels.kick(slow, power, vmax);
+        for (std::size_t q = 0; q < fast_nodes_.size(); ++q) {
+            const int i = fast_nodes_[q];
+            power += f_damp_[i].dot(v_half_[i]);
+            v_[i] += 0.5 * h * (a_[i] - a_slow_start_[q]);
+            const double v2 = v_[i].squaredNorm();
+            if (!(v2 <= vmax)) vmax = v2;  // a NaN sticks
+        }
+        for (std::size_t r = 0; r < mesh_.rim_nodes.size(); ++r) {
+            const int i = mesh_.rim_nodes[r];
+            work -= 0.5 * rimForce(i).dot(x_[i] - rim_before[r]);  // and after
+        }
+        damping_dissipation_ += power * h + fast_power;
+        rim_work_ += work;
+        const Wrench slow1 = rimWrench(rim_, false);
+        mean.force += slow1.force + fast_sum.force / sub;
+        mean.moment += slow1.moment + fast_sum.moment / sub;
+        if (!(vmax < 1e6)) {
+            std::ostringstream m;
+            m << p_.name << ": the FE solution diverged (node speed " << std::sqrt(vmax) << " m/s) at t = "
+              << status_.time << " s: the step is unstable";
+            throw std::runtime_error(m.str());
         }
     }
     mean.force /= steps;
@@ -535,6 +794,7 @@ double FeTyre::freeze() {
     const double vibration = before - energies().kinetic;
     damping_dissipation_ += vibration;
     carried_ = true;
+    split_valid_ = false;  // thaw() evaluates the whole tyre again
     return vibration;
 }
 

@@ -11,6 +11,13 @@
 /// over a macro step H of the multibody model with the rim moving from one
 /// pose to the next, and returns the mean wrench over the step.
 ///
+/// With FeTyreParams::subcycle_bead and a bead region, advance() integrates
+/// the bead region's free nodes at their own shorter step inside the step of
+/// the rest (multiple time stepping; see subcycle_bead). Each part's step is
+/// the safety factor times its own critical step, estimated as below with the
+/// other part's elements left out (the bead region's with every node but its
+/// own free nodes held).
+///
 /// Stable step: the largest eigenvalue λ_max of M⁻¹K of the assembled free
 /// nodes (rubber, fabric and gas together, the bead nodes held), by power
 /// iteration on finite differences of the internal forces; Δt_crit = 2/√λ_max,
@@ -65,6 +72,14 @@ struct FeTyreParams {
     double bead_height = 0.0;
     MooneyRivlinParams bead_rubber;
     double step_safety = 0.9;            ///< FE step over the critical step
+    /// Multiple time stepping: the bead region (stiff, small, the tyre's
+    /// highest modes) integrated at its own stable step inside the step of
+    /// the rest of the tyre (the impulse form of r-RESPA: the rest's forces
+    /// as half kicks at the ends of its step, the bead region's in velocity
+    /// Verlet sub-steps between). Used by advance(); the pre-launch
+    /// relaxations keep the one step of the whole tyre. Without a bead
+    /// region it changes nothing.
+    bool subcycle_bead = false;
     double gravity = 0.0;                ///< on the free nodes, along −z of G, m/s²
 };
 
@@ -199,14 +214,26 @@ public:
     /// Re-estimate the critical step in the current state (the stiffness
     /// grows with inflation and load); warm-started from the last mode.
     void updateStableStep();
-    double step() const { return dt_; }
-    /// Use `fraction` of the critical step from now on (tests of stability).
-    void setStepFraction(double fraction) { dt_ = fraction * dt_crit_; }
+    /// The step advance() takes: the whole tyre's, or with the bead region
+    /// subcycled, that of the rest of the tyre (s).
+    double step() const { return split_ ? slow_dt_ : dt_; }
+    /// The bead region's own step inside step() when it is subcycled; else
+    /// step() (s).
+    double beadStep() const { return split_ ? fast_dt_ : dt_; }
+    bool subcycled() const { return split_; }
+    /// Use `fraction` of the critical step (of each part, when subcycled)
+    /// from now on (tests of stability).
+    void setStepFraction(double fraction);
     /// Free nodes' velocities: `speed` times the highest mode found by the
     /// stable-step estimate, scaled to that largest nodal speed (a free
     /// vibration of the stiffest mode, for stability tests).
     void exciteHighestMode(double speed);
+    /// The whole tyre's critical step (one step for every element), s.
     double criticalStep() const { return dt_crit_; }
+    /// When subcycled: the critical steps of the rest of the tyre without the
+    /// bead region, and of the bead region alone, s (else criticalStep()).
+    double slowCriticalStep() const { return split_ ? slow_crit_ : dt_crit_; }
+    double beadCriticalStep() const { return split_ ? fast_crit_ : dt_crit_; }
     /// Power iterations the last stable-step estimate took.
     int lastPowerIterations() const { return last_power_iterations_; }
     /// Eq. 5 estimates, L_min/c, for the rubber and the fabric alone, s.
@@ -231,10 +258,19 @@ public:
     double inflatedRadius() const;
 
 private:
-    void evaluateForces(double dt);            // f_int, f_ext, accelerations at x_
+    // Which elements a force evaluation or a stable-step estimate takes: all,
+    // all but the bead region, or the bead region alone (subcycling).
+    enum class Part { Whole, Slow, Fast };
+    void evaluateForces(double dt, Part part = Part::Whole);  // f_int, f_ext, accelerations at x_
+    void evaluateBead();                       // the bead region's forces and its free nodes' a_fast_
+    void splitForces();                        // a whole evaluation split into the two parts
+    void throwIfInverted(const Hex8ForceResult& r) const;
+    Wrench advanceSubcycled(double H, const RigidMotion& m0, const RigidMotion& m1);
+    Wrench rimWrench(const RigidMotion& m, bool bead_part) const;
     void prescribeRim(const RigidMotion& m);   // bead nodes to the rigid motion
     void placeRigidly(const RigidMotion& at);  // every node moved with the rim to `at`
-    double estimateCriticalStep();
+    double estimateCriticalStep(Part part = Part::Whole);
+    void estimatePartSteps();                  // slow_ and fast_ crit and dt from the two parts' estimates
     void relaxAtRest(double max_duration);  // damped, rim held, until at rest
     void substep(double dt, const RigidMotion& rim_end);
     Eigen::Vector3d rimForce(int i) const;
@@ -255,15 +291,31 @@ private:
     std::vector<Eigen::Vector3d> x_, v_, a_, v_half_, f_int_, f_ext_, f_damp_;
     std::vector<double> m_, inv_m_;
     std::vector<Eigen::Vector3d> mode_;        // highest mode, power iteration's warm start
+    std::vector<Eigen::Vector3d> mode_slow_, mode_fast_;  // the same for the two parts
     std::vector<Eigen::Vector3d> pi_x_, pi_f_, pi_f0_, pi_pe_;  // power iteration's work arrays
     int last_power_iterations_ = 0;
     unsigned power_estimates_ = 0;             // seeds the warm starts' random part
+    unsigned part_estimates_ = 0;              // the same for the parts' estimates (subcycling)
     std::vector<Eigen::Vector3d> rim_before_;  // bead positions at the start of a step
     double dt_ = 0, dt_crit_ = 0;
     double strain_energy_ = 0, damping_dissipation_ = 0, rim_work_ = 0;
     double relax_damping_ = 0;                 // mass-proportional, 1/s (pre-launch only)
     bool carried_ = false;                     // frozen, moved rigidly with the rim
     std::vector<int> mirror_node_;             // node at each node's mirror position (empty: none)
+    // Subcycling (split_): the bead region's free nodes (fast), the other
+    // free nodes (slow), every node of a bead element; the slow part's
+    // node-update mask (rim and fast nodes held). a_ holds the slow part's
+    // accelerations (gravity in it), a_fast_ the bead region's; f_int_,
+    // f_damp_ the slow part's forces, f_fast_int_, f_fast_damp_ the bead
+    // region's; v_half_fast_ the fast and rim nodes' sub-step velocities.
+    bool split_ = false;
+    bool split_valid_ = false;                 // a_ and a_fast_ split at the present state
+    std::vector<int> fast_nodes_, bead_nodes_;
+    std::vector<char> not_slow_;
+    std::vector<Eigen::Vector3d> a_fast_, f_fast_int_, f_fast_damp_, v_half_fast_, x_fast_start_, a_slow_start_;
+    Hex8ForceResult fast_result_;              // the bead region's last evaluation
+    double slow_dt_ = 0, slow_crit_ = 0, fast_dt_ = 0, fast_crit_ = 0;
+    double penalty_step_ = 0;                  // the step the contacts' penalties are sized for
     FeTyreStatus status_;
     RigidMotion rim_;                          // the rim's current motion
 };
