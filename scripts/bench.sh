@@ -246,7 +246,12 @@ if nose is not None and main is not None and fe > 0:
 sim = s.get("simulated_time_s") or 0
 if sim > 0:
     print(f"  FE stepping {fe / sim:.1f} s per simulated second (four tyres on two cores)")
-print(f"  FE step {s.get('fe_step_s')} s; end speed {s.get('end_speed_mps')} m/s")
+def us(k):
+    v = s.get(k)
+    return f"{1e6 * v:.2f}" if v is not None else "-"
+print(f"  FE steps (us): nose tyre {us('nlg_fe_step_s')}, its bead regions {us('nlg_fe_bead_step_s')}; "
+      f"main tyre {us('mlg_fe_step_s')}, its bead regions {us('mlg_fe_bead_step_s')} "
+      f"(simulation@fe_subcycling; the same when off); end speed {s.get('end_speed_mps')} m/s")
 pin = (s.get("pin_setup_wall_time_s") or 0) + (s.get("pin_wall_time_s") or 0)
 print(f"  FE pin: set-up {s.get('pin_setup_wall_time_s') or 0:.2f} s, stepping {s.get('pin_wall_time_s') or 0:.2f} s "
       f"(its own thread, overlapping the tyres'): {100 * pin / wall:.1f} % of the process wall")

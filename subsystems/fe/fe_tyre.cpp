@@ -878,8 +878,7 @@ void FeTyre::relaxAtRest(double max_duration) {
     double t = 0;
     const double t0 = status_.time;
     while (t < max_duration) {
-        substep(dt_, held);
-        t += dt_;
+        t += relaxationStep(held);
         const FeTyreEnergies e = energies();
         if (t > 2e-3 && e.kinetic < 1e-10 * std::max(e.strain, 1.0)) break;
     }
@@ -896,8 +895,7 @@ void FeTyre::inflate() {
     // The stiffness grows as the tyre takes up the pressure (the estimate at
     // the unloaded reference is about 10 % too long for the inflated tyre):
     // inflate at half the step, then estimate again in the inflated state.
-    const double dt_full = dt_;
-    dt_ = 0.5 * dt_crit_;
+    setStepFraction(0.5);
     GasCavityParams g = gas_->params();
     g.initial_pressure = p_.inflation_pressure + p_.ambient_pressure;
     for (int pass = 0; pass < 6; ++pass) {
@@ -909,8 +907,22 @@ void FeTyre::inflate() {
         if (std::abs(V1 - V0) < 1e-5 * V1) break;
     }
     relaxAtRest(0.3);
-    dt_ = dt_full;
     updateStableStep();
+}
+
+// The pre-launch relaxations take the steps the launch takes: subcycled
+// when the bead region is (the relaxed state is the static equilibrium
+// either way, to the relaxation's tolerance).
+double FeTyre::relaxationStepLength() const { return split_ ? slow_dt_ : dt_; }
+
+double FeTyre::relaxationStep(const RigidMotion& to) {
+    if (!split_) {
+        substep(dt_, to);
+        return dt_;
+    }
+    const double h = slow_dt_;
+    advanceSubcycled(h, rim_, to);
+    return h;
 }
 
 double FeTyre::pressTo(double height, double speed) {
@@ -933,8 +945,8 @@ double FeTyre::pressTo(double height, double speed) {
     const double z_end = height;
     while ((rim_.p.z() - z_end) * sign < 0) {
         RigidMotion next = m;
-        next.p = rim_.p + Vector3d(0, 0, sign * std::min(speed * dt_, std::abs(z_end - rim_.p.z())));
-        substep(dt_, next);
+        next.p = rim_.p + Vector3d(0, 0, sign * std::min(speed * relaxationStepLength(), std::abs(z_end - rim_.p.z())));
+        relaxationStep(next);
     }
     relax_damping_ = 0;
     RigidMotion held = rim_;

@@ -74,11 +74,12 @@ struct FeTyreParams {
     double step_safety = 0.9;            ///< FE step over the critical step
     /// Multiple time stepping: the bead region (stiff, small, the tyre's
     /// highest modes) integrated at its own stable step inside the step of
-    /// the rest of the tyre (the impulse form of r-RESPA: the rest's forces
-    /// as half kicks at the ends of its step, the bead region's in velocity
-    /// Verlet sub-steps between). Used by advance(); the pre-launch
-    /// relaxations keep the one step of the whole tyre. Without a bead
-    /// region it changes nothing.
+    /// the rest of the tyre: the bead region's free nodes take velocity
+    /// Verlet sub-steps under its forces and the rest's force at the start
+    /// of the step, held, the change of the rest's force over the step
+    /// coming as a half kick at its end; the rest's nodes take the step.
+    /// Used by advance() and by the pre-launch relaxations (inflate(),
+    /// pressTo()). Without a bead region it changes nothing.
     bool subcycle_bead = false;
     double gravity = 0.0;                ///< on the free nodes, along −z of G, m/s²
 };
@@ -272,6 +273,8 @@ private:
     double estimateCriticalStep(Part part = Part::Whole);
     void estimatePartSteps();                  // slow_ and fast_ crit and dt from the two parts' estimates
     void relaxAtRest(double max_duration);  // damped, rim held, until at rest
+    double relaxationStepLength() const;    // the step relaxationStep() takes, s
+    double relaxationStep(const RigidMotion& to);  // one step with the rim moving to `to`; its length
     void substep(double dt, const RigidMotion& rim_end);
     Eigen::Vector3d rimForce(int i) const;
 

@@ -6,6 +6,7 @@
 // the energy books agree, the parts' steps are what their own estimates
 // allow, and without the rubber's damping (which damps the splitting's
 // ringing) the subcycled tyre takes the one step.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -111,14 +112,21 @@ protected:
 Pressed* SubcycledTyre::one_ = nullptr;
 Pressed* SubcycledTyre::sub_ = nullptr;
 
-TEST_F(SubcycledTyre, BeforeTheLaunchItIsTheSameTyre) {
-    // Inflation and pressing take the whole tyre's step either way.
-    ASSERT_EQ(one_->tyre.positions().size(), sub_->tyre.positions().size());
-    for (std::size_t i = 0; i < one_->tyre.positions().size(); ++i)
-        ASSERT_EQ(one_->tyre.positions()[i], sub_->tyre.positions()[i]) << "node " << i;
-    EXPECT_EQ(one_->tyre.criticalStep(), sub_->tyre.criticalStep());
-    EXPECT_FALSE(one_->tyre.subcycled());
-    EXPECT_TRUE(sub_->tyre.subcycled());
+TEST_F(SubcycledTyre, InflatedAndPressedItIsTheSameTyre) {
+    // Inflation and pressing are relaxations to rest, subcycled or not: the
+    // same static state to the relaxation's tolerance.
+    const FeTyre &a = one_->tyre, &b = sub_->tyre;
+    ASSERT_EQ(a.positions().size(), b.positions().size());
+    double dx = 0;
+    for (std::size_t i = 0; i < a.positions().size(); ++i) dx = std::max(dx, (a.positions()[i] - b.positions()[i]).norm());
+    std::printf("[ figures  ] pressed: deck load %.1f and %.1f N, pressure %.1f and %.1f Pa, nodes %.3g mm apart\n",
+                a.status().deck_load, b.status().deck_load, a.status().pressure, b.status().pressure, 1e3 * dx);
+    EXPECT_NEAR(b.status().deck_load, a.status().deck_load, 2e-3 * a.status().deck_load);
+    EXPECT_NEAR(b.status().pressure, a.status().pressure, 1e-4 * a.status().pressure);
+    EXPECT_LT(dx, 0.1e-3) << "m";
+    EXPECT_NEAR(b.criticalStep(), a.criticalStep(), 1e-3 * a.criticalStep());
+    EXPECT_FALSE(a.subcycled());
+    EXPECT_TRUE(b.subcycled());
 }
 
 TEST_F(SubcycledTyre, EachPartTakesItsOwnStableStep) {
@@ -193,10 +201,12 @@ TEST_F(SubcycledTyre, MirroredAndDrivenByTheMirroredMotionItLoadsItsWheelWithThe
 
 // Without damping nothing damps the splitting's ringing (measured: diverged
 // within 55 ms rolling, at slow steps of 44 β and more): the tyre takes the
-// one step, and its integration is the one step's to round-off.
+// one step, and its integration (inflation and pressing too) is the one
+// step's to round-off.
 TEST(UndampedSubcycledTyre, TakesTheOneStep) {
     const Pressed one = pressedNoseTyre(false, 0.0), sub = pressedNoseTyre(true, 0.0);
-    EXPECT_DOUBLE_EQ(sub.tyre.step(), one.tyre.step());
+    // (Its relaxations summed the bead region's forces apart: round-off.)
+    EXPECT_NEAR(sub.tyre.step(), one.tyre.step(), 1e-9 * one.tyre.step());
     EXPECT_DOUBLE_EQ(sub.tyre.beadStep(), sub.tyre.step());
     const Rolled a = roll(one.tyre, one.at, 0.002), b = roll(sub.tyre, sub.at, 0.002);
     double dx = 0;
