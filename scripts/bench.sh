@@ -214,6 +214,27 @@ PY
     done
 fi
 
+# One 0.1 ms coupling step of the default FE tyres rolling under load, at one
+# step and with their bead regions subcycled (the target the run uses).
+if [[ -x build/bench_fe_tyre ]]; then
+    echo
+    echo "FE tyres, one 0.1 ms coupling step rolling at 5 m/s under load (median of 3; set-up about 30 s):"
+    build/bench_fe_tyre --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+        --benchmark_format=json 2>/dev/null > "$tmp/tyres.json" || true
+    "$CATAPULT_PYTHON" - "$tmp/tyres.json" <<'PY'
+import json, sys
+try:
+    runs = json.load(open(sys.argv[1]))["benchmarks"]
+except (OSError, ValueError, KeyError):
+    print("  bench_fe_tyre gave no results"); sys.exit(0)
+for b in runs:
+    if b.get("aggregate_name") != "median":
+        continue
+    print(f"  {b.get('label', b['run_name']):<28} {b['real_time']:8.0f} us "
+          f"(step {b.get('step_us', 0):.2f} us, bead regions {b.get('bead_step_us', 0):.2f} us)")
+PY
+fi
+
 # With --full: one default launch at full fidelity (four FE tyres and the FE
 # pin), with the share of the wall time in the FE tyres' set-up (inflation,
 # calibration, pressing) and stepping, the FE pin's set-up and stepping (its

@@ -654,12 +654,18 @@ Wrench FeTyre::rimWrench(const RigidMotion& m, bool bead_part) const {
     return w;
 }
 
-// Multiple time stepping (r-RESPA's impulse form; Tuckerman, Berne & Martyna
-// 1992): over each step h of the slow part, its forces kick every free node
-// by h/2 at both ends; between, the bead region's free nodes take k velocity
-// Verlet sub-steps of h/k under the bead region's forces, with the bead nodes
-// on the rim's path, while the slow nodes drift. It is the central difference
-// when k = 1. The mean wrench is taken as advance()'s at one step is, from
+// Multiple time stepping. Over each step h of the slow part its nodes take
+// the central difference under the slow part's forces. The bead region's
+// free nodes take k velocity Verlet sub-steps of h/k under the bead region's
+// forces and the slow part's force at the start of the step, held, with the
+// bead nodes on the rim's path; at the end of the step the slow part's force
+// is evaluated again and its change kicks them by h/2. Each node so takes
+// the slow force's impulse h·(a₀ + a₁)/2 of the central difference, and
+// with k = 1 the scheme is the central difference. (The impulse form of
+// r-RESPA, Tuckerman, Berne & Martyna 1992, kicks the fast nodes with the
+// whole slow force at both ends: the stiff, damped bead region, holding the
+// gas's and the sidewalls' static load, then rang at the step's rate and
+// dissipated several times the one step's energy.) The mean wrench is taken as advance()'s at one step is, from
 // the loads at the ends of the steps: the slow part's at the ends of its
 // steps, the bead region's at the ends of its sub-steps. The rim's work is
 // the trapezoid of each part's load over its own steps.
