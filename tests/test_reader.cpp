@@ -197,6 +197,12 @@ TEST(ReadModel, FidelityAndHoldForceOverrides) {
     EXPECT_DOUBLE_EQ(m.catapult.profile.hold_force, 640e3);
 }
 
+TEST(ReadModel, FeSubcyclingDefaultsToTheBeadsAndCanBeOff) {
+    EXPECT_TRUE(loadModel(kModel).simulation.fe_subcycle_beads);
+    EXPECT_FALSE(loadModel(kModel, {"simulation@fe_subcycling=off"}).simulation.fe_subcycle_beads);
+    EXPECT_TRUE(loadModel(kModel, {"simulation@fe_subcycling=beads"}).simulation.fe_subcycle_beads);
+}
+
 TEST(ReadModel, BadOverridesNameTheOverride) {
     const auto expectOverrideError = [](const std::string& o, const std::string& fragment) {
         try {
@@ -409,6 +415,11 @@ TEST(ReadModelErrors, IntegerChoiceAndText) {
     {
         const std::string t = replaced(base, "fidelity=\"full\"", "fidelity=\"ful\"");
         expectInputError(t, lineOf(t, "fidelity=\"ful\""), {"<simulation> attribute 'fidelity'", "did you mean 'full'?"});
+    }
+    {
+        const std::string t = replaced(base, "fidelity=\"full\"", "fidelity=\"full\" fe_subcycling=\"bead\"");
+        expectInputError(t, lineOf(t, "fe_subcycling=\"bead\""),
+                         {"<simulation> attribute 'fe_subcycling'", "did you mean 'beads'?"});
     }
     {
         const std::string t = replaced(base, "material=\"steel\"", "material=\"titanium\"");
