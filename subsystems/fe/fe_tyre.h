@@ -103,7 +103,8 @@ struct FeTyreEnergies {
     /// ½Σm·v₋·v₊ with the half-step speeds v± = v ± ½Δt·a: the kinetic part
     /// of the energy the central difference conserves exactly for a linear
     /// system (the plain kinetic energy swings by (ωΔt)²/4 of itself in
-    /// the stiffest modes near the stable step).
+    /// the stiffest modes near the stable step). For the one step: with the
+    /// bead region subcycled it takes the slow part's step and accelerations.
     double kinetic_leapfrog = 0;
     double strain = 0;         ///< rubber and fabric, J
     double gas = 0;            ///< the gas's potential P·V/(γ−1) + P_amb·V, J
@@ -305,9 +306,9 @@ private:
     double relax_damping_ = 0;                 // mass-proportional, 1/s (pre-launch only)
     bool carried_ = false;                     // frozen, moved rigidly with the rim
     std::vector<int> mirror_node_;             // node at each node's mirror position (empty: none)
-    // Subcycling (split_): the bead region's free nodes (fast), the other
-    // free nodes (slow), every node of a bead element; the slow part's
-    // node-update mask (rim and fast nodes held). a_ holds the slow part's
+    // Subcycling (split_): the bead region's free nodes (fast_nodes_) and
+    // every node of a bead element (bead_nodes_); the slow part's node-update
+    // mask (rim and fast nodes held). a_ holds the slow part's
     // accelerations (gravity in it), a_fast_ the bead region's; f_int_,
     // f_damp_ the slow part's forces, f_fast_int_, f_fast_damp_ the bead
     // region's; v_half_fast_ the fast and rim nodes' sub-step velocities.
