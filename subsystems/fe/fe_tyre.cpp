@@ -260,10 +260,13 @@ void FeTyre::mirrorFrom(const FeTyre& other) {
         f_ext_[i] = M * other.f_ext_[j];
         f_damp_[i] = M * other.f_damp_[j];
     }
-    if (other.mode_.size() == x_.size()) {
-        mode_.resize(x_.size());
-        for (std::size_t i = 0; i < x_.size(); ++i) mode_[i] = M * other.mode_[mirror_node_[i]];
-    }
+    // The power iterations' warm starts, reflected (when there are any).
+    auto reflectedMode = [&](const std::vector<Vector3d>& from, std::vector<Vector3d>& to) {
+        if (from.size() != x_.size()) return;
+        to.resize(x_.size());
+        for (std::size_t i = 0; i < x_.size(); ++i) to[i] = M * from[mirror_node_[i]];
+    };
+    reflectedMode(other.mode_, mode_);
     contact_->mirrorFrom(*other.contact_, mirror_node_, M);
     gas_ = other.gas_;  // a function of the (reflected) inner surface's volume
     rim_ = mirrored(other.rim_);
@@ -289,11 +292,6 @@ void FeTyre::mirrorFrom(const FeTyre& other) {
             f_fast_damp_[i] = M * other.f_fast_damp_[j];
             v_half_fast_[i] = M * other.v_half_fast_[j];
         }
-        auto reflectedMode = [&](const std::vector<Vector3d>& from, std::vector<Vector3d>& to) {
-            if (from.size() != x_.size()) return;
-            to.resize(x_.size());
-            for (std::size_t i = 0; i < x_.size(); ++i) to[i] = M * from[mirror_node_[i]];
-        };
         reflectedMode(other.mode_slow_, mode_slow_);
         reflectedMode(other.mode_fast_, mode_fast_);
         fast_result_ = other.fast_result_;
