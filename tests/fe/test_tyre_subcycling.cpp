@@ -138,6 +138,7 @@ TEST_F(SubcycledTyre, EachPartTakesItsOwnStableStep) {
     // The bead region holds the tyre's stiffest mode: alone it is as stiff
     // as the whole tyre (the rest held adds nothing to it), and the rest
     // without it allows a step well over the whole tyre's.
+    // (Measured: whole 12.3 µs, bead region 12.7, the rest 20.3.)
     EXPECT_NEAR(t.beadCriticalStep(), t.criticalStep(), 0.1 * t.criticalStep());
     EXPECT_GT(t.slowCriticalStep(), 1.4 * t.criticalStep());
     EXPECT_DOUBLE_EQ(t.beadStep(), safety * t.beadCriticalStep());
@@ -153,20 +154,22 @@ TEST_F(SubcycledTyre, RollingUnderLoadItAgreesWithTheOneStepAndClosesItsBooks) {
                 a.mean_fz, a.mean_deck_load, a.dissipated, a.residual, a.wall);
     std::printf("[ figures  ] subcycled: Fz %.1f N, deck %.1f N, dissipated %.3f J, residual %.3f J, %.3f s wall\n",
                 b.mean_fz, b.mean_deck_load, b.dissipated, b.residual, b.wall);
+    // Measured 1e-5 apart: the 2 % with room, and far inside it.
     EXPECT_NEAR(b.mean_fz, a.mean_fz, 2e-3 * std::abs(a.mean_fz));
     EXPECT_NEAR(b.mean_deck_load, a.mean_deck_load, 2e-3 * a.mean_deck_load);
     // The dissipation is the rubber's hysteresis and the contact's: the same
     // within 2 % (the impulse form of the splitting, the slow part's whole
     // force as kicks, made the bead region ring and dissipate several times
-    // the one step's).
+    // the one step's). Measured 0.6 % apart.
     EXPECT_NEAR(b.dissipated, a.dissipated, 0.02 * a.dissipated);
-    // The books close as the one step's do: within 2e-5 of the tyre's energy.
+    // The books close as the one step's do: within 2e-5 of the tyre's energy
+    // (measured 2.8e-6 at one step, 5e-7 subcycled).
     EXPECT_LT(std::abs(a.residual), 2e-5 * a.energy);
     EXPECT_LT(std::abs(b.residual), 2e-5 * b.energy);
     double dx = 0;
     for (std::size_t i = 0; i < a.x.size(); ++i) dx = std::max(dx, (a.x[i] - b.x[i]).norm());
     std::printf("[ figures  ] largest node position difference after %.0f ms: %.3g mm\n", 1e3 * duration, 1e3 * dx);
-    EXPECT_LT(dx, 0.5e-3) << "the same shape to half a millimetre";
+    EXPECT_LT(dx, 0.5e-3) << "the same shape to half a millimetre (measured 0.08 mm)";
 }
 
 TEST_F(SubcycledTyre, MirroredAndDrivenByTheMirroredMotionItLoadsItsWheelWithTheMirroredWrench) {
