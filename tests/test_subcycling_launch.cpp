@@ -17,17 +17,13 @@
 
 #include "model/reader.h"
 #include "study/launch.h"
+#include "tests/launch_keys.h"
 
 namespace catapult {
 namespace {
 
-const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
-
-double key(const LaunchResult& r, const char* k) {
-    const auto& v = r.summary.at(k);
-    EXPECT_TRUE(v.has_value()) << k;
-    return v.value_or(std::nan(""));
-}
+const std::string& kModel = test_support::kDefaultModel;
+using test_support::key;
 
 LaunchResult launch(const std::string& angle, const std::string& subcycling) {
     const std::vector<std::string> o = {"simulation@t_end=3.8 s", "launch_bar@angle=" + angle,

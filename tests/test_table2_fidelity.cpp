@@ -16,17 +16,13 @@
 
 #include "model/reader.h"
 #include "study/launch.h"
+#include "tests/launch_keys.h"
 
 namespace catapult {
 namespace {
 
-const std::string kModel = std::string(CATAPULT_SOURCE_DIR) + "/data/models/uav20t.xml";
-
-double key(const LaunchResult& r, const char* k) {
-    const auto& v = r.summary.at(k);
-    EXPECT_TRUE(v.has_value()) << k;
-    return v.value_or(std::nan(""));
-}
+const std::string& kModel = test_support::kDefaultModel;
+using test_support::key;
 
 double eventTime(const LaunchResult& r, const std::string& what) {
     for (const std::string& e : r.events)

@@ -259,6 +259,12 @@ void FeTyre::mirrorFrom(const FeTyre& other) {
         f_int_[i] = M * other.f_int_[j];
         f_ext_[i] = M * other.f_ext_[j];
         f_damp_[i] = M * other.f_damp_[j];
+        if (split_) {
+            a_fast_[i] = M * other.a_fast_[j];
+            f_fast_int_[i] = M * other.f_fast_int_[j];
+            f_fast_damp_[i] = M * other.f_fast_damp_[j];
+            v_half_fast_[i] = M * other.v_half_fast_[j];
+        }
     }
     // The power iterations' warm starts, reflected (when there are any).
     auto reflectedMode = [&](const std::vector<Vector3d>& from, std::vector<Vector3d>& to) {
@@ -285,13 +291,6 @@ void FeTyre::mirrorFrom(const FeTyre& other) {
     part_estimates_ = other.part_estimates_;
     status_ = other.status_;
     if (split_) {
-        for (std::size_t i = 0; i < x_.size(); ++i) {
-            const int j = mirror_node_[i];
-            a_fast_[i] = M * other.a_fast_[j];
-            f_fast_int_[i] = M * other.f_fast_int_[j];
-            f_fast_damp_[i] = M * other.f_fast_damp_[j];
-            v_half_fast_[i] = M * other.v_half_fast_[j];
-        }
         reflectedMode(other.mode_slow_, mode_slow_);
         reflectedMode(other.mode_fast_, mode_fast_);
         fast_result_ = other.fast_result_;
