@@ -42,6 +42,7 @@ catapult_test_suite(fe_unit_tests unit
   fe/test_mooney_rivlin.cpp
   fe/test_pin_mesh.cpp
   fe/test_plastic_hex8.cpp
+  fe/test_plastic_hex8_kernel.cpp
   fe/test_rim_contact.cpp
   fe/test_simd_target.cpp
   fe/test_tyre_mesh.cpp

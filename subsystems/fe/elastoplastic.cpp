@@ -40,10 +40,6 @@ Vector3d eigenvaluesOf(const Matrix3d& A, const Matrix3d& axes) {
     return (axes.transpose() * A * axes).diagonal();
 }
 
-// Below this |be − 1| (Frobenius) the series: their truncation, |A|⁷/7 and
-// |2ε|⁶/720, stays under 2e-13.
-constexpr double kSeriesLimit = 0.02;
-
 // ln(1 + A) = A − A²/2 + A³/3 − … to A⁶ (Horner).
 Matrix3d logOfOnePlus(const Matrix3d& A) {
     const Matrix3d I = Matrix3d::Identity();
@@ -128,7 +124,7 @@ Matrix3d ElastoPlastic::kirchhoffStress(const Matrix3d& F, ElastoPlasticPoint& p
     // with), else the principal axes.
     Matrix3d eps, n;
     Vector3d mu;
-    const bool series = A.norm() < kSeriesLimit;
+    const bool series = A.norm() < ElastoPlastic::kSeriesLimit;
     if (series) {
         eps = 0.5 * logOfOnePlus(A);
     } else {

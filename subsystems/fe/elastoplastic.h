@@ -79,6 +79,11 @@ public:
     /// hardening curve.
     explicit ElastoPlastic(const ElastoPlasticParams& p);
 
+    /// Below this |bₑ − 1| (Frobenius) kirchhoffStress takes ln and exp of the
+    /// elastic stretch by their series: their truncation, |A|⁷/7 and
+    /// |2ε|⁶/720, stays under 2e-13.
+    static constexpr double kSeriesLimit = 0.02;
+
     const ElastoPlasticParams& params() const { return p_; }
     double shearModulus() const { return G_; }
     double bulkModulus() const { return bulk_; }

@@ -61,7 +61,21 @@ struct alignas(sizeof(T)) MembraneKernelData {
     T ref_dot[6];     // B_i·B_j: 11, 22, 33, 12, 13, 23
 };
 
-static_assert(alignof(Hex8OnePointData<Pack>) == sizeof(Pack) && alignof(MembraneKernelData<Pack>) == sizeof(Pack),
+// What the pin's elastic–plastic hex8 kernel (plastic_hex8.h states the
+// element) needs of one element's reference configuration; T as for
+// Hex8OnePointData.
+template <class T>
+struct alignas(sizeof(T)) PlasticHex8Data {
+    T X_rel[3][8];  // Xₐ − X₀ by component
+    T grad[3][8];   // Bₐ by component
+    T h[3][4];      // [i][α]: h_α = ⅛Σ_b h_αb·X_b
+    T inv_det0[8];  // −s₀s₁s₂/(triple product of the edges at corner a) in the reference
+    T vol;          // V₀
+    T c_hg;         // hourglass stiffness c_e, N/m
+};
+
+static_assert(alignof(Hex8OnePointData<Pack>) == sizeof(Pack) && alignof(MembraneKernelData<Pack>) == sizeof(Pack) &&
+                  alignof(PlasticHex8Data<Pack>) == sizeof(Pack),
               "one layout of the stored groups for every target (lanes.h)");
 
 // The order in which the membrane's gather loads the lanes of a group (its
@@ -107,6 +121,49 @@ struct Hex8Totals {
     double strain_energy;  // J
     double min_det_F;      // +∞ for an empty block
     int min_det_F_element; // −1 for an empty block
+};
+
+// The elastic–plastic material of the pin (elastoplastic.h) as its kernel
+// needs it: Lamé's constants, Ludwik's σ_f = σ_y + K·ε̄pⁿ, ν of Eq. 26, and
+// the Frobenius bound on bₑ − 1 below which ln and exp are their series.
+struct ElastoPlasticConstants {
+    double G, lambda, yield, K, n, nu, series_limit;
+};
+
+// One pass of the pin's elements (PlasticHex8Block::computeForces): element
+// e's history is history[10e … 10e + 9], Cp⁻¹ by columns then ε̄p, its Cauchy
+// stress cauchy[9e …] by columns. The kernel evaluates the live elements
+// (scale > 0) whose trial elastic stretch is within the series bound and
+// whose det F at the centre is > 0; it marks the others live but not
+// evaluated in fallback (1, else 0) and leaves them, their forces, history
+// and totals, to the scalar path.
+struct PlasticHex8Job {
+    int elements;                         // n
+    const int* conn;                      // 8 node indices per element, 8n
+    const PlasticHex8Data<Pack>* data;    // ⌈n/kLanes⌉ groups
+    ElastoPlasticConstants material;
+    double beta;         // s (viscous stress if > 0)
+    double two_G_beta;   // 2G·β
+    double lambda_beta;  // λ·β
+    const double* scale;  // sₑ per element
+    double* history;      // 10 per element
+    double* cauchy;       // Pa, 9 per element
+    double* eq_strain;    // Eq. 26, per element
+    char* fallback;       // per element (out)
+    const double* x;      // m
+    const double* v;      // m/s (viscous only)
+    double* f;            // N
+};
+
+// What a pin pass returns besides the forces, over the elements it evaluated.
+struct PlasticHex8Totals {
+    double elastic_energy;         // J
+    double hourglass_energy;       // J
+    double min_det_F;              // +∞ if none
+    int min_det_F_element;         // −1 if none
+    double max_equivalent_strain;  // 0 if none
+    int max_equivalent_strain_element;  // −1 if none
+    int fallbacks;                 // elements marked
 };
 
 // One pass of the membrane kernel: the energy, and with f the forces added.
@@ -162,6 +219,11 @@ struct KernelTable {
     void (*gas_gradients)(const GasFacesJob&, double (&area2)[3]);   // area2 += Σ(u + v)
     void (*drift)(const NodeUpdateJob&);
     void (*kick)(const NodeUpdateJob&, double& damping_power, double& v2_max);
+    void (*plastic_hex8)(const PlasticHex8Job&, PlasticHex8Totals&);
+    // The pin kernel's lane-wise ln and exp (simd_math.h) over n values, for
+    // their tests: out[i] = ln in[i] (in[i] > 0, normal), or e^in[i] (|in[i]| ≤ 700).
+    void (*lane_log)(const double* in, double* out, int n);
+    void (*lane_exp)(const double* in, double* out, int n);
 };
 
 // The scalar instantiation of the same arithmetic, element by element, as the

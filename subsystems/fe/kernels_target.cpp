@@ -6,6 +6,7 @@
 
 #include "subsystems/fe/hex8_kernel.h"
 #include "subsystems/fe/membrane_kernel.h"
+#include "subsystems/fe/plastic_hex8_kernel.h"
 
 namespace catapult::fe::CATAPULT_FE_TARGET {
 namespace {
@@ -113,11 +114,30 @@ void kick(const detail::NodeUpdateJob& job, double& damping_power, double& v2_ma
     v2_max = vmax;
 }
 
+void plasticHex8(const detail::PlasticHex8Job& job, detail::PlasticHex8Totals& totals) {
+    if (job.beta > 0.0)
+        plasticHex8Pass<true>(job, totals);
+    else
+        plasticHex8Pass<false>(job, totals);
+}
+
+// The lane math over an array, a slice at a time (the last one padded with 1).
+template <simd::Lane (*kOp)(const simd::Lane&)>
+void laneMath(const double* in, double* out, int n) {
+    for (int first = 0; first < n; first += simd::kWidth) {
+        simd::Lane u;
+        for (int l = 0; l < simd::kWidth; ++l) u[l] = first + l < n ? in[first + l] : 1.0;
+        const simd::Lane r = kOp(u);
+        for (int l = 0; l < simd::kWidth && first + l < n; ++l) out[first + l] = r[l];
+    }
+}
+
 #define CATAPULT_FE_STRINGIFY_(x) #x
 #define CATAPULT_FE_STRINGIFY(x) CATAPULT_FE_STRINGIFY_(x)
 
 const detail::KernelTable kTable{CATAPULT_FE_STRINGIFY(CATAPULT_FE_TARGET), simd::kWidth, &hex8Pass, &membranePass,
-                                 &gasVolume, &gasGradients, &drift, &kick};
+                                 &gasVolume, &gasGradients, &drift, &kick, &plasticHex8,
+                                 &laneMath<simd::logOf>, &laneMath<simd::expOf>};
 
 }  // namespace
 

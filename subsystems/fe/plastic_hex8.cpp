@@ -128,6 +128,28 @@ PlasticHex8Block::PlasticHex8Block(std::vector<std::array<int, 8>> connectivity,
         // c_e = κ(λ + 2G)V₀/ℓ_e² with ℓ_e² = 1/(2Σₐ|Bₐ|²) (header comment).
         d.c_hg = hourglass_ * dilatational * vol * 2.0 * sum_b2;
     }
+    // The kernels' groups; the lanes past the last element repeat it.
+    groups_.resize((n + detail::kLanes - 1) / detail::kLanes);
+    for (std::size_t slot = 0; slot < groups_.size() * detail::kLanes; ++slot) {
+        const std::size_t e = std::min(slot, n - 1);
+        const ElementData& d = data_[e];
+        detail::PlasticHex8Data<detail::Pack>& g = groups_[slot / detail::kLanes];
+        const int l = static_cast<int>(slot % detail::kLanes);
+        for (int a = 0; a < 8; ++a) {
+            for (int i = 0; i < 3; ++i) {
+                g.X_rel[i][a][l] = d.X_rel[a][i];
+                g.grad[i][a][l] = d.B[a][i];
+            }
+            // The kernel's edges run from ξ = −1 to +1; those leaving corner a
+            // are −sᵢ times them: the sign −s₀s₁s₂ (hex8.cpp).
+            g.inv_det0[a][l] = -(kSign[a][0] * kSign[a][1] * kSign[a][2]) * d.inv_corner_det0[a];
+        }
+        for (int i = 0; i < 3; ++i)
+            for (int alpha = 0; alpha < 4; ++alpha) g.h[i][alpha][l] = d.h[alpha][i];
+        g.vol[l] = d.vol;
+        g.c_hg[l] = d.c_hg;
+    }
+    fallback_.assign(n, 0);
 }
 
 void PlasticHex8Block::checkSize(std::size_t size, std::size_t expected, const char* what) const {
@@ -137,8 +159,8 @@ void PlasticHex8Block::checkSize(std::size_t size, std::size_t expected, const c
     throw std::invalid_argument(os.str());
 }
 
-PlasticForceResult PlasticHex8Block::computeForces(const std::vector<Vector3d>& x, const std::vector<Vector3d>& v,
-                                                   double beta, std::vector<Vector3d>& f_int) {
+void PlasticHex8Block::checkForceArguments(const std::vector<Vector3d>& x, const std::vector<Vector3d>& v,
+                                           double beta, const std::vector<Vector3d>& f_int) const {
     const std::size_t nodes = static_cast<std::size_t>(node_count_);
     checkSize(x.size(), nodes, "x");
     checkSize(f_int.size(), nodes, "f_int");
@@ -147,97 +169,158 @@ PlasticForceResult PlasticHex8Block::computeForces(const std::vector<Vector3d>& 
         os << "PlasticHex8Block: damping beta = " << beta << " s is not >= 0";
         throw std::invalid_argument(os.str());
     }
-    const bool viscous = beta > 0.0;
-    if (viscous) checkSize(v.size(), nodes, "v");
+    if (beta > 0.0) checkSize(v.size(), nodes, "v");
+}
 
+// The history and the Cauchy stresses as the kernels read and write them:
+// 10 and 9 doubles per element (kernels.h).
+static_assert(sizeof(ElastoPlasticPoint) == 10 * sizeof(double) && sizeof(Matrix3d) == 9 * sizeof(double),
+              "the pin kernels' layout of the history and the stresses");
+
+PlasticForceResult PlasticHex8Block::computeForces(const std::vector<Vector3d>& x, const std::vector<Vector3d>& v,
+                                                   double beta, std::vector<Vector3d>& f_int) {
+    checkForceArguments(x, v, beta, f_int);
+    const int n = elementCount();
+    PlasticForceResult r;
+    fallbacks_ = 0;
+    if (n == 0) return r;
+    const double lambda = material_.lameLambda();
+    const double G = material_.shearModulus();
+    detail::PlasticHex8Job job{};
+    job.elements = n;
+    job.conn = conn_[0].data();
+    job.data = groups_.data();
+    job.material = detail::ElastoPlasticConstants{G,
+                                                  lambda,
+                                                  material_.params().yield,
+                                                  material_.hardeningCoefficient(),
+                                                  material_.hardeningExponent(),
+                                                  material_.params().poisson_ratio,
+                                                  ElastoPlastic::kSeriesLimit};
+    job.beta = beta;
+    job.two_G_beta = 2.0 * G * beta;
+    job.lambda_beta = lambda * beta;
+    job.scale = scale_.data();
+    job.history = points_[0].Cp_inv.data();
+    job.cauchy = cauchy_[0].data();
+    job.eq_strain = eq_strain_.data();
+    job.fallback = fallback_.data();
+    job.x = x[0].data();
+    job.v = beta > 0.0 ? v[0].data() : nullptr;
+    job.f = f_int[0].data();
+    detail::PlasticHex8Totals t{0.0, 0.0, std::numeric_limits<double>::infinity(), -1, 0.0, -1, 0};
+    detail::activeKernels().plastic_hex8(job, t);
+    r.elastic_energy = t.elastic_energy;
+    r.hourglass_energy = t.hourglass_energy;
+    r.min_det_F = t.min_det_F;
+    r.min_det_F_element = t.min_det_F_element;
+    r.max_equivalent_strain = t.max_equivalent_strain;
+    r.max_equivalent_strain_element = t.max_equivalent_strain_element;
+    fallbacks_ = t.fallbacks;
+    if (t.fallbacks > 0) {
+        for (int e = 0; e < n; ++e) {
+            if (!fallback_[e]) continue;
+            fallback_[e] = 0;
+            evaluateElement(e, x, v, beta, f_int, r);
+        }
+    }
+    return r;
+}
+
+PlasticForceResult PlasticHex8Block::computeForcesScalar(const std::vector<Vector3d>& x,
+                                                         const std::vector<Vector3d>& v, double beta,
+                                                         std::vector<Vector3d>& f_int) {
+    checkForceArguments(x, v, beta, f_int);
+    PlasticForceResult r;
+    for (int e = 0; e < elementCount(); ++e) evaluateElement(e, x, v, beta, f_int, r);
+    return r;
+}
+
+void PlasticHex8Block::evaluateElement(int e, const std::vector<Vector3d>& x, const std::vector<Vector3d>& v,
+                                       double beta, std::vector<Vector3d>& f_int, PlasticForceResult& r) {
+    const double s = scale_[e];
+    if (s == 0.0) return;  // eliminated: may fold freely
+    const bool viscous = beta > 0.0;
     const double lambda = material_.lameLambda();
     const double G = material_.shearModulus();
     const double nu = material_.params().poisson_ratio;
     const double inv_4G = 0.25 / G;
     const double lambda_over_3K = lambda / (3.0 * lambda + 2.0 * G);
     const double lambda_beta = lambda * beta, two_G_beta = 2.0 * G * beta;
-
-    PlasticForceResult r;
     NodeArray xe;
     NodeArray ve;
-    const int n = elementCount();
-    for (int e = 0; e < n; ++e) {
-        const double s = scale_[e];
-        if (s == 0.0) continue;  // eliminated: may fold freely
-        const ElementData& d = data_[e];
-        const std::array<int, 8>& c = conn_[e];
-        gatherRelative(c, x, xe);
-        // F = 1 + Σₐ uₐ ⊗ Bₐ with the displacements uₐ relative to node 0
-        // (Σₐ Xₐ ⊗ Bₐ = 1): round-off relative to the strain, not to 1, which
-        // matters for a metal's elastic strains of 1e-3.
-        NodeArray u;
-        for (int a = 0; a < 8; ++a) u[a] = xe[a] - d.X_rel[a];
-        const Matrix3d H = gradientOf(u, d.B);
-        const Matrix3d F = Matrix3d::Identity() + H;
-        const double J = F.determinant();
-        double min_det = J;
-        for (int a = 0; a < 8; ++a) min_det = std::min(min_det, cornerTriple(xe, a) * d.inv_corner_det0[a]);
-        if (min_det < r.min_det_F || r.min_det_F_element < 0) {
-            r.min_det_F = min_det;
-            r.min_det_F_element = e;
-        }
-        if (!(J > 0.0)) {
-            std::ostringstream os;
-            os << elementPrefix(e) << " is inverted at its centre: det F = " << J
-               << " is not > 0 (eliminate it with stress scale 0 or stop the run)";
-            throw std::domain_error(os.str());
-        }
-
-        Matrix3d tau = material_.kirchhoffStress(F, points_[e]);
-        cauchy_[e] = tau / J;
-        const double tr_tau = tau.trace();
-        // Hencky W = ½λ(tr εₑ)² + G·εₑ:εₑ from τ = λ·tr(εₑ)·1 + 2G·εₑ.
-        const double W = (tau.squaredNorm() - lambda_over_3K * tr_tau * tr_tau) * inv_4G;
-        const double eq = ElastoPlastic::equivalentLogStrain(F, nu);
-        eq_strain_[e] = eq;
-        if (eq > r.max_equivalent_strain || r.max_equivalent_strain_element < 0) {
-            r.max_equivalent_strain = eq;
-            r.max_equivalent_strain_element = e;
-        }
-
-        const Matrix3d F_inv = F.inverse();
-        if (viscous) {
-            // J·σ_v, σ_v = β(λ·tr(D)·1 + 2G·D), D = sym(Ḟ·F⁻¹).
-            gather(c, v, ve);
-            const Matrix3d F_dot = gradientOf(ve, d.B);
-            const Matrix3d L = F_dot * F_inv;
-            const Matrix3d D = 0.5 * (L + L.transpose());
-            tau.noalias() += (J * two_G_beta) * D;
-            tau.diagonal().array() += J * lambda_beta * D.trace();
-        }
-        Matrix3d M = d.vol * tau * F_inv.transpose();  // V₀·P
-
-        // Hourglass. γ_α vanishes on X, so q_α = Σₐγ_αa·uₐ = ⅛Σₐh_αa·uₐ − H·h_α
-        // (γ_αa = ⅛h_αa − h_α·Bₐ), and Σ_α[γ_αa·w_α − (w_α ⊗ Q_α)·Bₐ]
-        // = Σ_α[⅛h_αa·w_α − (w_α ⊗ (Q_α + h_α))·Bₐ].
-        double U_hg = 0.0;
-        std::array<Vector3d, 4> w;
-        if (d.c_hg > 0.0) {
-            for (int alpha = 0; alpha < 4; ++alpha) {
-                Vector3d q = -(H * d.h[alpha]);
-                for (int a = 1; a < 8; ++a) q += kHourglass[alpha][a] * u[a];
-                const Vector3d Q = F_inv * q;
-                U_hg += 0.5 * d.c_hg * Q.squaredNorm();
-                w[alpha].noalias() = F_inv.transpose() * (d.c_hg * Q);
-                M.noalias() -= w[alpha] * (Q + d.h[alpha]).transpose();
-            }
-        } else {
-            w.fill(Vector3d::Zero());
-        }
-        for (int a = 0; a < 8; ++a) {
-            Vector3d f = M * d.B[a];
-            for (int alpha = 0; alpha < 4; ++alpha) f += kHourglass[alpha][a] * w[alpha];
-            f_int[c[a]] += s * f;
-        }
-        r.hourglass_energy += s * U_hg;
-        r.elastic_energy += s * (d.vol * W + U_hg);
+    const ElementData& d = data_[e];
+    const std::array<int, 8>& c = conn_[e];
+    gatherRelative(c, x, xe);
+    // F = 1 + Σₐ uₐ ⊗ Bₐ with the displacements uₐ relative to node 0
+    // (Σₐ Xₐ ⊗ Bₐ = 1): round-off relative to the strain, not to 1, which
+    // matters for a metal's elastic strains of 1e-3.
+    NodeArray u;
+    for (int a = 0; a < 8; ++a) u[a] = xe[a] - d.X_rel[a];
+    const Matrix3d H = gradientOf(u, d.B);
+    const Matrix3d F = Matrix3d::Identity() + H;
+    const double J = F.determinant();
+    double min_det = J;
+    for (int a = 0; a < 8; ++a) min_det = std::min(min_det, cornerTriple(xe, a) * d.inv_corner_det0[a]);
+    if (min_det < r.min_det_F || r.min_det_F_element < 0) {
+        r.min_det_F = min_det;
+        r.min_det_F_element = e;
     }
-    return r;
+    if (!(J > 0.0)) {
+        std::ostringstream os;
+        os << elementPrefix(e) << " is inverted at its centre: det F = " << J
+           << " is not > 0 (eliminate it with stress scale 0 or stop the run)";
+        throw std::domain_error(os.str());
+    }
+
+    Matrix3d tau = material_.kirchhoffStress(F, points_[e]);
+    cauchy_[e] = tau / J;
+    const double tr_tau = tau.trace();
+    // Hencky W = ½λ(tr εₑ)² + G·εₑ:εₑ from τ = λ·tr(εₑ)·1 + 2G·εₑ.
+    const double W = (tau.squaredNorm() - lambda_over_3K * tr_tau * tr_tau) * inv_4G;
+    const double eq = ElastoPlastic::equivalentLogStrain(F, nu);
+    eq_strain_[e] = eq;
+    if (eq > r.max_equivalent_strain || r.max_equivalent_strain_element < 0) {
+        r.max_equivalent_strain = eq;
+        r.max_equivalent_strain_element = e;
+    }
+
+    const Matrix3d F_inv = F.inverse();
+    if (viscous) {
+        // J·σ_v, σ_v = β(λ·tr(D)·1 + 2G·D), D = sym(Ḟ·F⁻¹).
+        gather(c, v, ve);
+        const Matrix3d F_dot = gradientOf(ve, d.B);
+        const Matrix3d L = F_dot * F_inv;
+        const Matrix3d D = 0.5 * (L + L.transpose());
+        tau.noalias() += (J * two_G_beta) * D;
+        tau.diagonal().array() += J * lambda_beta * D.trace();
+    }
+    Matrix3d M = d.vol * tau * F_inv.transpose();  // V₀·P
+
+    // Hourglass. γ_α vanishes on X, so q_α = Σₐγ_αa·uₐ = ⅛Σₐh_αa·uₐ − H·h_α
+    // (γ_αa = ⅛h_αa − h_α·Bₐ), and Σ_α[γ_αa·w_α − (w_α ⊗ Q_α)·Bₐ]
+    // = Σ_α[⅛h_αa·w_α − (w_α ⊗ (Q_α + h_α))·Bₐ].
+    double U_hg = 0.0;
+    std::array<Vector3d, 4> w;
+    if (d.c_hg > 0.0) {
+        for (int alpha = 0; alpha < 4; ++alpha) {
+            Vector3d q = -(H * d.h[alpha]);
+            for (int a = 1; a < 8; ++a) q += kHourglass[alpha][a] * u[a];
+            const Vector3d Q = F_inv * q;
+            U_hg += 0.5 * d.c_hg * Q.squaredNorm();
+            w[alpha].noalias() = F_inv.transpose() * (d.c_hg * Q);
+            M.noalias() -= w[alpha] * (Q + d.h[alpha]).transpose();
+        }
+    } else {
+        w.fill(Vector3d::Zero());
+    }
+    for (int a = 0; a < 8; ++a) {
+        Vector3d f = M * d.B[a];
+        for (int alpha = 0; alpha < 4; ++alpha) f += kHourglass[alpha][a] * w[alpha];
+        f_int[c[a]] += s * f;
+    }
+    r.hourglass_energy += s * U_hg;
+    r.elastic_energy += s * (d.vol * W + U_hg);
 }
 
 void PlasticHex8Block::setStressScale(int e, double s) {

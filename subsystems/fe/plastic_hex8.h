@@ -84,20 +84,24 @@
 /// (the material needs det F > 0): computeForces throws std::domain_error
 /// naming it, the forces and histories of that call then partly updated.
 ///
+/// Evaluation. computeForces runs the SIMD kernels of the target in use
+/// (plastic_hex8_kernel.h: W elements in lockstep, the metal's small elastic
+/// stretches by their series, Eq. 26 from Jacobi rotations); the few elements
+/// they cannot take, an elastic stretch of more than about 1 % or an
+/// inversion, go to computeForcesScalar's element-by-element path, the tests'
+/// reference (they agree to 3e-12 of the forces: test_plastic_hex8_kernel).
+///
 /// Cost, by measurement (bench_fe BM_PlasticHex8Forces: 320 distorted 2 mm
-/// elements loaded plastically at every evaluation; scalar code, -O2
-/// -march=native, this 2-core machine shared with other jobs, minima of 5
-/// repetitions in 3 runs): 706–758 ns per element per evaluation; 520–548 ns
-/// in the elastic range (no return mapping); the viscous stress adds 40–50 ns.
-/// The material's eigen-decompositions dominate (timed alone, CPU time):
-/// ElastoPlastic::kirchhoffStress 380 ns plastic, 200 ns elastic (a 3×3
-/// eigen-decomposition of the trial bₑ, three logarithms, and when plastic
-/// three exponentials); Eq. 26 of logarithmicStrain(F) 185 ns (a second
-/// eigen-decomposition, of F·Fᵀ); the element's own arithmetic (kinematics,
-/// corner det F, hourglass, forces) about 160 ns. Eq. 26 is isotropic, so the
-/// eigenvalues of F·Fᵀ alone would do (105 ns; not done, so that Eq. 26 stays
-/// on the material's own logarithmicStrain).
+/// elements loaded plastically at every evaluation; ns per element, medians
+/// of 3 repetitions, AMD EPYC with AVX-512, 2 cores; CATAPULT_SIMD forcing
+/// the narrower targets): plastic loading 123 on avx512, 219 on avx2, 483 on
+/// sse2; the same with the viscous stress 130, 223, 527; elastic (no return
+/// mapping) 52, 92, 187. The scalar path took 650, 695 and 396: there the
+/// material dominated (ElastoPlastic::kirchhoffStress and Eq. 26's
+/// eigenvalues by Eigen's closed form, with the library's pow, atan2, sincos
+/// and log).
 #include "subsystems/fe/elastoplastic.h"
+#include "subsystems/fe/kernels.h"
 
 #include <Eigen/Core>
 
@@ -151,6 +155,16 @@ public:
     /// for a live element with det F ≤ 0 at its centre (header comment).
     PlasticForceResult computeForces(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v,
                                      double beta, std::vector<Eigen::Vector3d>& f_int);
+    /// The same, element by element on Eigen (the material's own
+    /// kirchhoffStress and equivalentLogStrain): the reference the tests hold
+    /// the SIMD kernels of computeForces to, and its path for the elements the
+    /// kernels leave to it (plastic_hex8_kernel.h).
+    PlasticForceResult computeForcesScalar(const std::vector<Eigen::Vector3d>& x,
+                                           const std::vector<Eigen::Vector3d>& v, double beta,
+                                           std::vector<Eigen::Vector3d>& f_int);
+    /// Elements the last computeForces left to the scalar path (live, with an
+    /// elastic stretch beyond the series or det F ≤ 0 at the centre).
+    int scalarFallbacks() const { return fallbacks_; }
 
     /// Sets the stress scale sₑ ∈ [0, 1] of element e (1 initially; 0
     /// eliminates). Throws std::invalid_argument for e or s out of range.
@@ -192,6 +206,11 @@ private:
         double c_hg;  // c_e
     };
     void checkSize(std::size_t size, std::size_t expected, const char* what) const;
+    void checkForceArguments(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v,
+                             double beta, const std::vector<Eigen::Vector3d>& f_int) const;
+    // Element e's share of computeForces, added into f_int and r.
+    void evaluateElement(int e, const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v,
+                         double beta, std::vector<Eigen::Vector3d>& f_int, PlasticForceResult& r);
 
     std::vector<std::array<int, 8>> conn_;
     ElastoPlastic material_;
@@ -203,6 +222,10 @@ private:
     std::vector<double> eq_strain_;
     std::vector<double> scale_;
     std::vector<Eigen::Matrix3d> cauchy_;
+    // The kernels' copy of the reference data, in groups of kLanes elements.
+    std::vector<detail::PlasticHex8Data<detail::Pack>> groups_;
+    std::vector<char> fallback_;
+    int fallbacks_ = 0;
 };
 
 }  // namespace catapult::fe

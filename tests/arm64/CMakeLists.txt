@@ -30,6 +30,6 @@ set(dir ${CATAPULT_ROOT}/tests/fe)
 add_executable(fe_unit_tests_arm64
   ${dir}/test_deck_contact.cpp ${dir}/test_elastoplastic.cpp ${dir}/test_gas_cavity.cpp ${dir}/test_hex8.cpp
   ${dir}/test_membrane.cpp ${dir}/test_mooney_rivlin.cpp ${dir}/test_pin_mesh.cpp ${dir}/test_plastic_hex8.cpp
-  ${dir}/test_rim_contact.cpp ${dir}/test_simd_target.cpp ${dir}/test_tyre_mesh.cpp ${dir}/test_vtk_writer.cpp)
+  ${dir}/test_plastic_hex8_kernel.cpp   ${dir}/test_rim_contact.cpp ${dir}/test_simd_target.cpp ${dir}/test_tyre_mesh.cpp ${dir}/test_vtk_writer.cpp)
 target_include_directories(fe_unit_tests_arm64 PRIVATE ${CATAPULT_ROOT})
 target_link_libraries(fe_unit_tests_arm64 PRIVATE fe gtest gtest_main)
