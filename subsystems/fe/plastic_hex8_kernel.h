@@ -75,6 +75,18 @@ FE_SIMD_ALWAYS_INLINE Lane trace(const Sym& S) { return S.c[0] + S.c[1] + S.c[2]
 // (i, j) of the six components.
 constexpr int kSymIndex[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
 
+// A·Bᵀ where it is known to be symmetric (B·Aᵀ = A·Bᵀ): its six components.
+FE_SIMD_ALWAYS_INLINE Sym symmetricProduct(const Lane (&A)[3][3], const Lane (&B)[3][3]) {
+    constexpr int kRow[6] = {0, 1, 2, 0, 1, 0}, kCol[6] = {0, 1, 2, 1, 2, 2};
+    Sym r;
+    #pragma GCC unroll 6
+    for (int k = 0; k < 6; ++k) {
+        const int i = kRow[k], j = kCol[k];
+        r.c[k] = A[i][0] * B[j][0] + A[i][1] * B[j][1] + A[i][2] * B[j][2];
+    }
+    return r;
+}
+
 // A·S·Aᵀ for a general A (3×3, A[i][j]) and symmetric S.
 FE_SIMD_ALWAYS_INLINE Sym congruence(const Lane (&A)[3][3], const Sym& S) {
     Lane AS[3][3];
@@ -83,14 +95,7 @@ FE_SIMD_ALWAYS_INLINE Sym congruence(const Lane (&A)[3][3], const Sym& S) {
         #pragma GCC unroll 3
         for (int j = 0; j < 3; ++j)
             AS[i][j] = A[i][0] * S.c[kSymIndex[0][j]] + A[i][1] * S.c[kSymIndex[1][j]] + A[i][2] * S.c[kSymIndex[2][j]];
-    Sym r;
-    constexpr int kRow[6] = {0, 1, 2, 0, 1, 0}, kCol[6] = {0, 1, 2, 1, 2, 2};
-    #pragma GCC unroll 6
-    for (int k = 0; k < 6; ++k) {
-        const int i = kRow[k], j = kCol[k];
-        r.c[k] = AS[i][0] * A[j][0] + AS[i][1] * A[j][1] + AS[i][2] * A[j][2];
-    }
-    return r;
+    return symmetricProduct(AS, A);
 }
 
 // ln(1 + A) = A − A²/2 + … to A⁶ and exp(B) = 1 + B + … to B⁵ by Horner, as
@@ -295,17 +300,8 @@ FE_SIMD_ALWAYS_INLINE void plasticSlice(const detail::PlasticHex8Data<detail::Pa
     const Lane W = (tau2 - lambda / (3.0 * lambda + 2.0 * G) * tr_tau * tr_tau) * (0.25 / G);
 
     // Eq. 26: ½·ln of the principal values of F·Fᵀ.
-    Sym FFt;
-    {
-        constexpr int kRow[6] = {0, 1, 2, 0, 1, 0}, kCol[6] = {0, 1, 2, 1, 2, 2};
-        #pragma GCC unroll 6
-        for (int k = 0; k < 6; ++k) {
-            const int i = kRow[k], j = kCol[k];
-            FFt.c[k] = F[i][0] * F[j][0] + F[i][1] * F[j][1] + F[i][2] * F[j][2];
-        }
-    }
     Lane mu[3];
-    principalValues(FFt, mu);
+    principalValues(symmetricProduct(F, F), mu);
     Lane e[3];
     #pragma GCC unroll 3
     for (int i = 0; i < 3; ++i) e[i] = 0.5 * simd::logOf(select(ok, mu[i], Lane{} + 1.0));
