@@ -8,6 +8,7 @@ add_library(model STATIC
   reader.cpp
   schema.cpp
   spec.cpp
+  strict_xml.cpp
   units.cpp
 )
 target_link_libraries(model PUBLIC subsystems tinyxml2::tinyxml2 fmt::fmt)

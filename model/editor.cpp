@@ -4,6 +4,7 @@
 #include <cctype>
 #include <charconv>
 #include <fstream>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -12,6 +13,7 @@
 #include <tinyxml2.h>
 
 #include "model/reader.h"
+#include "model/strict_xml.h"
 #include "model/schema.h"
 #include "model/units.h"
 #include "subsystems/common/atomic_file.h"
@@ -350,6 +352,7 @@ void insertChild(std::string& text, const TagSpan& parent, const std::string& ch
 
 ModelDocument::ModelDocument(std::string text, std::string name)
     : text_(std::move(text)), name_(std::move(name)), xml_(std::make_unique<tinyxml2::XMLDocument>()) {
+    requireStrictXml(text_, name_);
     if (xml_->Parse(text_.data(), text_.size()) != tinyxml2::XML_SUCCESS)
         throw InputError(name_, xml_->ErrorLineNum(), xmlErrorText(*xml_));
     const XMLElement* root = xml_->RootElement();
@@ -422,6 +425,15 @@ void ModelDocument::edit(const std::string& path, const std::string& value, cons
     if (r.attribute->kind == schema::Kind::Key)
         throw InputError(name_, 0, context + ": the key attribute 'name' cannot be changed");
     const std::string v(trim(value));
+    for (const char ch : v) {
+        const unsigned char c = static_cast<unsigned char>(ch);
+        if (c < 0x20 && c != '\t') {
+            std::ostringstream m;
+            m << context << ": the value holds character U+" << std::hex << std::uppercase << std::setw(4)
+              << std::setfill('0') << int(c) << ", which XML does not allow in a file";
+            throw InputError(name_, 0, m.str());
+        }
+    }
     try {
         schema::validate(*r.attribute, v);
     } catch (const units::ValueError& err) {

@@ -17,6 +17,7 @@ CATAPULT_PACKAGES=(
     cmake g++ make
     libsimbody-dev coinor-libipopt-dev libeigen3-dev
     libtinyxml2-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+    libxml2-utils git
     libgtest-dev libbenchmark-dev
     libopenmpi-dev openmpi-bin
     python3-matplotlib python3-numpy

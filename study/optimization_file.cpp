@@ -1,5 +1,7 @@
 #include "study/optimization_file.h"
 
+#include "model/strict_xml.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -218,7 +220,8 @@ public:
 
     OptimizationStudy read() {
         tinyxml2::XMLDocument xml;
-        if (xml.LoadFile(file_.c_str()) != tinyxml2::XML_SUCCESS)
+        const std::string text = readStrictXmlFile(file_, "optimisation study");
+        if (xml.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS)
             throw InputError(file_, xml.ErrorLineNum(),
                              fmt::format("cannot read the optimisation study: {}", xml.ErrorStr() ? xml.ErrorStr() : "unknown error"));
         const XMLElement* root = xml.RootElement();

@@ -1,5 +1,7 @@
 #include "study/study_file.h"
 
+#include "model/strict_xml.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -106,7 +108,8 @@ public:
 
     Study read() {
         tinyxml2::XMLDocument doc;
-        if (doc.LoadFile(file_.c_str()) != tinyxml2::XML_SUCCESS) {
+        const std::string text = readStrictXmlFile(file_, "study file");
+        if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
             throw InputError(file_, doc.ErrorLineNum(),
                              fmt::format("cannot read the study file: {}", doc.ErrorStr() ? doc.ErrorStr() : "unknown error"));
         }
