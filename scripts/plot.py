@@ -36,9 +36,41 @@ import json
 import math
 import os
 import re
+import shutil
+import subprocess
 import sys
 
-import matplotlib
+
+def _relaunch_with_matplotlib():
+    """This Python lacks matplotlib or numpy (a pyenv shim, a virtual
+    environment first on PATH): run the script again with one that has them,
+    looked for as scripts/setup.sh does ($CATAPULT_PYTHON, python3 on PATH,
+    /usr/bin/python3), or say what to install (exit 2)."""
+    if os.environ.get("CATAPULT_PLOT_RELAUNCHED") != "1":
+        for candidate in (os.environ.get("CATAPULT_PYTHON"), shutil.which("python3"), "/usr/bin/python3"):
+            if not candidate or not os.path.exists(candidate):
+                continue
+            try:
+                ok = subprocess.run([candidate, "-c", "import matplotlib, numpy"], stdout=subprocess.DEVNULL,
+                                    stderr=subprocess.DEVNULL).returncode == 0
+            except OSError:
+                ok = False
+            if ok:
+                env = dict(os.environ, CATAPULT_PLOT_RELAUNCHED="1")
+                os.execve(candidate, [candidate, os.path.abspath(__file__)] + sys.argv[1:], env)
+    sys.stderr.write(
+        "plot.py: this Python (%s) has no matplotlib or numpy, and no other python3 with them was found: "
+        "install them with 'apt-get install python3-matplotlib python3-numpy' (Debian; scripts/setup.sh does) "
+        "or 'pip install matplotlib numpy' for this Python, or name one that has them in CATAPULT_PYTHON\n"
+        % sys.executable)
+    sys.exit(2)
+
+
+try:
+    import matplotlib
+    import numpy  # noqa: F401
+except ImportError:
+    _relaunch_with_matplotlib()
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402

@@ -248,6 +248,27 @@ def test_run_folder(sweep):
           "run folder: no summary.md")
 
 
+def test_python_without_matplotlib(sweep, tmp):
+    """plot.py under a Python that cannot import matplotlib (here this one
+    with -S, no site packages: as a pyenv shim or a bare virtual environment
+    first on PATH) runs itself again under one that can; with none to be
+    found it says what to install and exits 2."""
+    run = os.path.join(tmp, "bare_python_run")
+    shutil.copytree(os.path.join(sweep, "cases", "case1"), run)
+    shutil.rmtree(os.path.join(run, "plots"), ignore_errors=True)
+    bare = [sys.executable, "-S"]
+    probe = subprocess.run(bare + ["-c", "import matplotlib"], capture_output=True)
+    check(probe.returncode != 0, "python -S cannot import matplotlib (else this test shows nothing)")
+    r = subprocess.run(bare + [PLOT, run], capture_output=True, text=True)
+    check(r.returncode == 0, "plot.py under a Python without matplotlib finds another", r.returncode, 0)
+    check(is_png(os.path.join(run, "plots", "pitch.png")), "and draws the run", r.stderr.strip())
+    env = dict(os.environ, CATAPULT_PLOT_RELAUNCHED="1")  # as if none had been found
+    r = subprocess.run(bare + [PLOT, run], capture_output=True, text=True, env=env)
+    check(r.returncode == 2, "no Python with matplotlib: exit status", r.returncode, 2)
+    check("apt-get install python3-matplotlib python3-numpy" in r.stderr, "and says what to install",
+          r.stderr.strip())
+
+
 def test_bad_input(sweep, tmp):
     def bad(name, csv_text, fragment):
         folder = os.path.join(tmp, name)
@@ -284,6 +305,7 @@ def main():
         test_run_folder(sweep)
         test_without_csv(sweep, os.path.join(tmp, "nocsv"))
         test_bad_input(sweep, tmp)
+        test_python_without_matplotlib(sweep, tmp)
         test_sweep(sweep)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
