@@ -6,6 +6,7 @@ add_library(study STATIC
   background_rows.cpp
   energy_books.cpp
   fd_nlp.cpp
+  interrupt.cpp
   launch.cpp
   launch_events.cpp
   launch_setup.cpp

@@ -88,6 +88,13 @@ public:
     void finish();
     /// After finish(): the recorder with the rows and their peaks.
     Recorder& recorder() { return *recorder_; }
+    /// For a run that stopped early (after finish() threw, or instead of
+    /// it): the thread stopped, the rows recorded until then, the queued
+    /// ones dropped.
+    Recorder& rowsSoFar() {
+        stop();
+        return *recorder_;
+    }
 
 private:
     struct Job {

@@ -20,6 +20,7 @@
 #include "study/launch_events.h"
 #include "study/launch_setup.h"
 #include "study/launch_summary.h"
+#include "study/interrupt.h"
 #include "study/recorder.h"
 #include "study/stepper.h"
 #include "study/wall_clock.h"
@@ -111,6 +112,7 @@ StepperHooks launchHooks(const LaunchModel& m, Recorder& rec, BackgroundRows* ro
         hooks.step = [&rec, rows](const State& st) {
             rec.step(st);
             rows->flush();
+            throwIfInterrupted(st.getTime());
         };
         hooks.sync = [&m, rows](const State& adv, State&) { rows->sync(StepUpdates::take(m, adv)); };
         hooks.restart = [rows](const State& adv) { rows->restart(adv); };
@@ -122,7 +124,10 @@ StepperHooks launchHooks(const LaunchModel& m, Recorder& rec, BackgroundRows* ro
         };
         // Peaks are taken at every accepted step as well as at every report, so
         // they do not depend on the output interval.
-        hooks.step = [&](const State& st) { rec.step(st); };
+        hooks.step = [&](const State& st) {
+            rec.step(st);
+            throwIfInterrupted(st.getTime());
+        };
         hooks.sync = [&m](const State& adv, State& rep) { StepUpdates::take(m, adv).apply(m, rep); };
     }
     if (coupling) {
@@ -199,14 +204,38 @@ LaunchResult runLaunch(const ModelSpec& spec_in, const LaunchOptions& options) {
         const StepperHooks hooks = launchHooks(m, rec, rows.get(), progress, coupling ? &*coupling : nullptr, log, vtk);
         // A row's failure comes before any failure here after it in time:
         // finish() rethrows it first.
+        // A run that stops early keeps what it recorded (LaunchResult::status).
+        const auto stopped = [&](std::string what, int signal) -> StoppedRun {
+            if (rows) {
+                try {
+                    rows->finish();
+                } catch (const RunError& first) {  // the rows' failure came first in time
+                    what = first.what();
+                    signal = 0;
+                } catch (const std::exception&) {
+                }
+                rec.absorbRows(rows->rowsSoFar());
+            }
+            LaunchResult part;
+            part.fidelity = full ? "full" : "reduced";
+            part.cpu = fe::cpuModel();
+            part.simd_target = fe::simdTarget();
+            part.series = rec.takeSeries();
+            part.events = log.order;
+            part.status = signal ? "interrupted" : "failed";
+            part.message = what;
+            part.stopped_at_s = integ.getAdvancedState().getTime();
+            part.summary["wall_time_s"] = secondsSince(wall0);
+            return StoppedRun(what, std::move(part), signal);
+        };
         try {
             runWithDenseOutput(m.system, integ, spec.simulation.t_end, dt, hooks);
-        } catch (const RunError&) {
-            if (rows) rows->finish();
-            throw;
+        } catch (const Interrupted& e) {
+            throw stopped(e.what(), e.signal);
+        } catch (const RunError& e) {
+            throw stopped(e.what(), 0);
         } catch (const std::exception& e) {
-            if (rows) rows->finish();
-            throw RunError(fmt::format("integrator: {} at t = {:.4f} s", e.what(), integ.getAdvancedState().getTime()));
+            throw stopped(fmt::format("integrator: {} at t = {:.4f} s", e.what(), integ.getAdvancedState().getTime()), 0);
         }
         if (rows) {
             rows->finish();

@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/spec.h"
@@ -28,6 +29,24 @@ struct LaunchResult {
     std::string cpu;                            ///< the processor it ran on (fe::cpuModel)
     std::string simd_target;                    ///< the FE kernels' instruction set (fe::simdTarget)
     std::vector<std::string> events;            ///< "t name" in order of occurrence
+    /// "ok"; for a run that stopped early (StoppedRun) "failed" (it went
+    /// wrong: a RunError) or "interrupted" (SIGINT or SIGTERM), with the
+    /// message and the simulated time it stopped at, the series then holding
+    /// the rows recorded up to there and the summary only what needs no
+    /// finished run.
+    std::string status = "ok";
+    std::string message;
+    std::optional<double> stopped_at_s;
+};
+
+/// A run that stopped early, with what it had computed (LaunchResult::status
+/// "failed" or "interrupted"); what() is the cause's. signal: the signal that
+/// interrupted it, 0 for a failure.
+struct StoppedRun : RunError {
+    StoppedRun(const std::string& what, LaunchResult partial_, int signal_)
+        : RunError(what), partial(std::move(partial_)), signal(signal_) {}
+    LaunchResult partial;
+    int signal;
 };
 
 struct LaunchOptions {

@@ -27,6 +27,7 @@
 #include "study/launch.h"
 #include "study/optimization_file.h"
 #include "study/optimize.h"
+#include "study/interrupt.h"
 #include "study/outputs.h"
 #include "study/study_file.h"
 #include "study/sweep.h"
@@ -41,6 +42,7 @@ using namespace catapult;
 
 int runCommand(const std::string& model, const std::string& out, const std::vector<std::string>& sets,
                const std::string& fidelity, bool quiet, bool vtk) {
+    installInterruptHandlers();  // SIGINT and SIGTERM stop the launch, keeping its rows
     ModelDocument doc = ModelDocument::load(model);
     applyOverrides(doc, sets);
     if (!fidelity.empty()) doc.set("simulation@fidelity", fidelity);
@@ -62,6 +64,17 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
     LaunchResult r;
     try {
         r = runLaunch(spec, opt);
+    } catch (const StoppedRun& stop) {
+        // What it computed up to the stop, marked as such (summary.json's
+        // status, message, stopped_at_s); the meshes written so far kept
+        // beside it.
+        writeRunFolder(dir, stop.partial, doc.text());
+        if (vtk) {
+            std::filesystem::remove_all(std::filesystem::path(dir) / "vtk");
+            std::filesystem::rename(vtk_partial, std::filesystem::path(dir) / "vtk");
+        }
+        if (!quiet) std::cerr << "run folder (" << stop.partial.status << "): " << dir << "\n";
+        throw;
     } catch (...) {
         if (vtk) std::filesystem::remove_all(vtk_partial);
         throw;
@@ -394,6 +407,12 @@ int main(int argc, char** argv) {
     } catch (const InputError& e) {
         std::cerr << e.what() << "\n";
         return 2;
+    } catch (const StoppedRun& e) {
+        std::cerr << "catapult: run " << (e.signal ? "interrupted" : "failed") << ": " << e.what() << "\n";
+        return e.signal ? 128 + e.signal : 1;
+    } catch (const Interrupted& e) {
+        std::cerr << "catapult: " << e.what() << "\n";
+        return 128 + e.signal;
     } catch (const RunError& e) {
         std::cerr << "catapult: run failed: " << e.what() << "\n";
         return 1;

@@ -34,6 +34,11 @@ std::string summaryJson(const LaunchResult& r) {
         const auto it = r.summary.find(k);
         put(k, it == r.summary.end() ? std::nullopt : it->second);
     }
+    j["status"] = r.status;
+    if (r.status != "ok") {
+        j["message"] = r.message;
+        put("stopped_at_s", r.stopped_at_s);
+    }
     j["fidelity"] = r.fidelity;
     j["cpu"] = r.cpu;
     j["simd_target"] = r.simd_target;

@@ -132,7 +132,9 @@ std::string SweepSummary::csv() const {
     for (const auto& r : rows_)
         if (r)
             for (const auto& [k, v] : r->summary.items())
-                if (!v.is_array() && std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+                if (!v.is_array() && k != "status" && k != "message" &&  // the rows' own columns
+                    std::find(keys.begin(), keys.end(), k) == keys.end())
+                    keys.push_back(k);
     std::string csv = "case,status,message";
     for (const std::string& p : study_.paths) csv += "," + csvField(p);
     for (const std::string& k : keys) csv += "," + csvField(k);

@@ -275,7 +275,31 @@ TEST(Cli, BadOverrideWritesNothing) {
     EXPECT_FALSE(fs::exists(dir));
 }
 
-TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
+// The rows of a run folder's timeseries.csv (header excluded) and the last row's time.
+struct Rows {
+    int count = 0;
+    double last_t = -1;
+};
+Rows timeseriesRows(const fs::path& dir) {
+    std::istringstream in(readFile((dir / "timeseries.csv").string()));
+    std::string line;
+    Rows r;
+    std::getline(in, line);  // the header
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        ++r.count;
+        r.last_t = std::stod(line.substr(0, line.find(',')));
+    }
+    return r;
+}
+
+// No file of the folder is a temporary left half-written.
+void expectNoTemporaries(const fs::path& dir) {
+    for (const auto& e : fs::directory_iterator(dir))
+        EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndKeepsItsRows) {
     // Nose tyres a thirteenth as stiff hold the hook-up but are pressed down to
     // their rims by the launch bar's pull after release (on the analytic
     // curve: the default model without its calibration rows).
@@ -286,7 +310,53 @@ TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndWritesNothing) {
     EXPECT_NE(r.output.find("gear nose tyre"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("pressed down to its rim"), std::string::npos) << r.output;
     EXPECT_NE(r.output.find(" at t = 0.4"), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(dir));
+    // What it computed up to the failure, marked failed.
+    ASSERT_TRUE(fs::exists(dir / "summary.json")) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(readFile((dir / "summary.json").string()));
+    EXPECT_EQ(j["status"], "failed");
+    EXPECT_NE(j["message"].get<std::string>().find("pressed down to its rim"), std::string::npos) << j["message"];
+    const double stopped = j["stopped_at_s"].get<double>();
+    EXPECT_GT(stopped, 0.4);
+    EXPECT_LT(stopped, 0.5);
+    EXPECT_TRUE(j["liftoff_time_s"].is_null());
+    const Rows rows = timeseriesRows(dir);
+    EXPECT_GT(rows.count, 300) << "a row per millisecond up to the failure";
+    EXPECT_LE(rows.last_t, stopped);
+    EXPECT_GT(rows.last_t, stopped - 0.002);
+    EXPECT_TRUE(fs::exists(dir / "model.xml"));
+    expectNoTemporaries(dir);
+}
+
+// A full-fidelity launch sent SIGTERM mid-run (as kill or a batch scheduler
+// at its time limit does) stops at its next step with exit status 143 and
+// keeps its rows, marked interrupted; a completed run says ok.
+TEST(Cli, RunSignalledMidRunKeepsItsRowsMarkedInterrupted) {
+    const fs::path dir = scratch("run_interrupted");
+    const std::string cmd = std::string(CATAPULT_BINARY) + " run " + kModel + " --quiet --out " + dir.string() +
+                            " > /dev/null 2>&1 & pid=$!; sleep 14; kill -TERM $pid; wait $pid; echo $?";
+    FILE* p = popen(cmd.c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    std::array<char, 256> buf{};
+    std::string out;
+    while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+    pclose(p);
+    EXPECT_EQ(std::stoi(out), 143) << out;
+    ASSERT_TRUE(fs::exists(dir / "summary.json"));
+    const nlohmann::json j = nlohmann::json::parse(readFile((dir / "summary.json").string()));
+    EXPECT_EQ(j["status"], "interrupted");
+    EXPECT_EQ(j["fidelity"], "full");
+    EXPECT_NE(j["message"].get<std::string>().find("interrupted by SIGTERM at t = "), std::string::npos) << j["message"];
+    const Rows rows = timeseriesRows(dir);
+    EXPECT_GT(rows.count, 10) << "the launch had begun";
+    EXPECT_LE(rows.last_t, j["stopped_at_s"].get<double>());
+    expectNoTemporaries(dir);
+
+    const fs::path ok = scratch("run_ok");
+    const Result r = run("run " + kModel + " --fidelity reduced --quiet --out " + ok.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const nlohmann::json k = nlohmann::json::parse(readFile((ok / "summary.json").string()));
+    EXPECT_EQ(k["status"], "ok");
+    EXPECT_FALSE(k.contains("message"));
 }
 
 // A press depth for catapult calibrate outside (0, 1) of the section
@@ -299,6 +369,50 @@ TEST(Cli, CalibrateRefusesAPressDepthOutsideTheSection) {
         EXPECT_NE(r.output.find(std::string("--depth ") + depth + " is not inside (0, 1)"), std::string::npos) << r.output;
         EXPECT_FALSE(fs::exists(out)) << depth;
     }
+}
+
+// What catapult set and catapult calibrate write is well-formed for strict
+// parsers (xmllint), comments and layout kept; a model that is not
+// (a double hyphen in a comment) is refused with its line, nothing written.
+TEST(Cli, SetAndCalibrateWriteFilesXmllintAccepts) {
+    ASSERT_EQ(std::system("command -v xmllint > /dev/null"), 0) << "scripts/setup.sh installs xmllint (libxml2-utils)";
+    const fs::path set_out = scratch("strict_set.xml");
+    Result r = run("set " + kModel + " 'aircraft@mass=21.5 t' 'holdback/release_element@neck_diameter=19 mm' -o " +
+                   set_out.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    r = run("check " + set_out.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(std::system(("xmllint --noout " + set_out.string()).c_str()), 0);
+    const fs::path cal_out = scratch("strict_calibrated.xml");
+    r = run("calibrate " + set_out.string() + " --pin-only --quiet -o " + cal_out.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    EXPECT_EQ(std::system(("xmllint --noout " + cal_out.string()).c_str()), 0);
+    EXPECT_NE(readFile(cal_out.string()).find("<!--"), std::string::npos) << "the comments are kept";
+
+    std::string text = readFile(kModel);
+    const std::size_t at = text.find('>', text.find("<catapult_model")) + 1;
+    text.insert(at, "\n<!-- see catapult calibrate --pin-only -->");
+    const fs::path bad = scratch("strict_double_hyphen.xml");
+    std::ofstream(bad) << text;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n')) + 1;
+    const fs::path run_dir = scratch("strict_run");
+    r = run("run " + bad.string() + " --fidelity reduced --quiet --out " + run_dir.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(bad.string() + ":" + std::to_string(line) + ": error: a comment holds \"--\""),
+              std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(run_dir));
+    const fs::path never = scratch("strict_never.xml");
+    r = run("set " + bad.string() + " 'aircraft@mass=21 t' -o " + never.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_FALSE(fs::exists(never));
+
+    // A binary file given as a model.
+    const fs::path binary = scratch("strict_binary.xml");
+    std::ofstream(binary, std::ios::binary) << std::string("\x7f" "ELF\x02\x01\x01", 7) << std::string(16, '\0');
+    r = run("check " + binary.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find(binary.string() + ":1: error: not an XML file"), std::string::npos) << r.output;
 }
 
 TEST(Cli, TyreOnItsRimAtHookupIsAnInputError) {
