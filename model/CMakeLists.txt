@@ -7,6 +7,7 @@ add_library(model STATIC
   hookup.cpp
   reader.cpp
   schema.cpp
+  schema_xsd.cpp
   spec.cpp
   strict_xml.cpp
   units.cpp

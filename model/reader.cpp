@@ -135,6 +135,11 @@ private:
 void checkStructure(const ModelDocument& doc, const XMLElement& e, const schema::Element& spec) {
     for (const XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
         if (spec.attribute(a->Name())) continue;
+        // Namespace declarations and the schema instance's attributes (an
+        // editor's xsi:noNamespaceSchemaLocation="catapult-model.xsd") are
+        // XML's, not the model's.
+        const std::string_view name = a->Name();
+        if (name.substr(0, 5) == "xmlns" || name.substr(0, 4) == "xsi:") continue;
         throw InputError(doc.name(), a->GetLineNum(),
                          label(e) + " unknown attribute '" + a->Name() + "'" +
                              schema::suggest(a->Name(), spec.attributeNames()));

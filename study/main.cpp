@@ -27,6 +27,7 @@
 #include "study/launch.h"
 #include "study/optimization_file.h"
 #include "study/optimize.h"
+#include "model/schema_xsd.h"
 #include "study/interrupt.h"
 #include "study/outputs.h"
 #include "study/study_file.h"
@@ -289,6 +290,10 @@ int main(int argc, char** argv) {
     auto* check = app.add_subcommand("check", "validate a model and describe it");
     check->add_option("MODEL", model, "model file (.xml)")->required();
 
+    std::string schema_kind;
+    auto* schema_cmd = app.add_subcommand("schema", "print the XML Schema (XSD) of a file kind, for XML editors");
+    schema_cmd->add_option("KIND", schema_kind, "model")->required()->check(CLI::IsMember({"model"}));
+
     auto* get = app.add_subcommand("get", "print a value of a model by path");
     get->add_option("MODEL", model, "model file (.xml)")->required();
     get->add_option("PATH", path, "model path, e.g. gear[nose]/oleo@orifice_area")->required();
@@ -362,6 +367,10 @@ int main(int argc, char** argv) {
     try {
         if (run->parsed()) return runCommand(model, out, sets, fidelity, quiet, vtk);
         if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet, pin_only, depth);
+        if (schema_cmd->parsed()) {
+            std::cout << schema::modelXsd();
+            return 0;
+        }
         if (check->parsed()) {
             if (isOptimizationFile(model)) {
                 const OptimizationStudy st = readOptimization(model);

@@ -7,6 +7,8 @@
 // characters stays well-formed.
 #include "model/errors.h"
 #include "model/reader.h"
+#include "model/schema.h"
+#include "model/schema_xsd.h"
 #include "model/strict_xml.h"
 
 #include <gtest/gtest.h>
@@ -182,6 +184,69 @@ TEST(StrictXml, EditedValuesFullOfMarkupCharactersKeepTheModelWellFormed) {
     } catch (const InputError& e) {
         EXPECT_NE(e.detail.find("U+0001"), std::string::npos) << e.what();
         EXPECT_NE(e.detail.find("pin_calibration"), std::string::npos) << e.what();
+    }
+}
+
+}  // namespace
+}  // namespace catapult
+
+namespace catapult {
+namespace {
+
+// The model file's XSD (catapult schema model): well-formed, every shipped
+// model valid against it (and the reader taking a model that names it as an
+// editor would), and what it is for, refusing a misspelled attribute, a word
+// outside a choice and a number that is no number, each at its line.
+TEST(ModelSchema, ShippedModelsValidateAndMistakesAreCaught) {
+    ASSERT_TRUE(haveXmllint()) << "xmllint is missing: scripts/setup.sh installs it (libxml2-utils)";
+    const std::string xsd = test_files::scratch("strict_xml", "catapult-model.xsd").string();
+    std::ofstream(xsd) << schema::modelXsd();
+    EXPECT_EQ(shell("xmllint --noout '" + xsd + "'").status, 0);
+    for (const char* model : {"uav20t.xml", "uav20t_seed_replica.xml"}) {
+        const std::string path = std::string(CATAPULT_SOURCE_DIR) + "/data/models/" + model;
+        const Command c = shell("xmllint --noout --schema '" + xsd + "' '" + path + "'");
+        EXPECT_EQ(c.status, 0) << model << ": " << c.output;
+    }
+    const std::string text = test_files::readFile(test_files::kDefaultModelPath);
+    auto variant = [&](const std::string& name, const std::string& from, const std::string& to) {
+        std::string t = text;
+        const std::size_t at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        t.replace(at, from.size(), to);
+        const std::string path = test_files::scratch("strict_xml", name).string();
+        std::ofstream(path) << t;
+        // xmllint names the line where the element's start tag ends.
+        const std::size_t tag = t.find('>', at);
+        const int line = 1 + static_cast<int>(std::count(t.begin(), t.begin() + tag, '\n'));
+        return std::make_pair(path, line);
+    };
+    struct Mistake {
+        const char* name;
+        const char* from;
+        const char* to;
+        const char* says;
+    };
+    for (const Mistake& m : {Mistake{"misspelled.xml", "orifice_area=", "orifice_aera=", "'orifice_aera' is not allowed"},
+                             Mistake{"not_a_choice.xml", "fidelity=\"full\"", "fidelity=\"fulll\"", "'fulll'"},
+                             Mistake{"not_a_number.xml", "mass=\"20000 kg\"", "mass=\"heavy\"", "'heavy'"}}) {
+        const auto [path, line] = variant(m.name, m.from, m.to);
+        const Command c = shell("xmllint --noout --schema '" + xsd + "' '" + path + "'");
+        EXPECT_NE(c.status, 0) << m.name;
+        EXPECT_NE(c.output.find(":" + std::to_string(line) + ":"), std::string::npos) << c.output;
+        EXPECT_NE(c.output.find(m.says), std::string::npos) << c.output;
+    }
+    // Named in the root as an editor would: valid, and the reader takes it.
+    const auto [named, line] =
+        variant("names_schema.xml", "<catapult_model version=\"1\"",
+                "<catapult_model xmlns:xsi=\"http://www.w3.org/2001/XMLSchema-instance\" "
+                "xsi:noNamespaceSchemaLocation=\"catapult-model.xsd\" version=\"1\"");
+    (void)line;
+    EXPECT_EQ(shell("xmllint --noout --schema '" + xsd + "' '" + named + "'").status, 0);
+    EXPECT_NO_THROW(loadModel(named));
+    // Every element table has its type, with its meaning as documentation.
+    for (const schema::Element* e : schema::elements()) {
+        EXPECT_NE(schema::modelXsd().find("<xs:complexType name=\"" + e->name + "_type\">"), std::string::npos)
+            << e->name;
     }
 }
 
