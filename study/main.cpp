@@ -228,7 +228,18 @@ int sweepCommand(const std::string& file, const std::string& out, int jobs, bool
         o.progress = [&](const std::string& name, const std::string& status, int done) {
             std::cerr << fmt::format("  [{}/{}] {}: {}\n", done, n, name, status);
         };
-    const SweepResult r = runSweep(st, o);
+    // SIGINT and SIGTERM stop the cases running at their next step; the
+    // finished ones stay recorded (summary.csv), --resume runs the rest.
+    installInterruptHandlers();
+    SweepResult r;
+    try {
+        r = runSweep(st, o);
+    } catch (const Interrupted&) {
+        std::cerr << fmt::format("sweep {}: interrupted; the finished cases are in {}/summary.csv, and "
+                                 "catapult sweep {} --resume --out {} runs the rest\n",
+                                 file, o.out, file, o.out);
+        throw;
+    }
     if (!quiet)
         std::cout << fmt::format("sweep {}: {} cases ran, {} kept from before, {} failed; {}/summary.csv\n", file, r.ran,
                                  r.kept, r.failed, o.out);

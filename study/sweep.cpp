@@ -1,5 +1,7 @@
 #include "study/sweep.h"
 
+#include "study/interrupt.h"
+
 #include <atomic>
 #include <filesystem>
 #include <fstream>
@@ -71,6 +73,14 @@ bool runCase(const Study& study, const StudyCase& c, const SweepOptions& o) {
         writeRunFolder(partial, r, doc.text());
         fs::rename(partial, dir);
         return true;
+    } catch (const StoppedRun& e) {
+        // Interrupted (SIGINT, SIGTERM): not a result; the case is left
+        // unrecorded, so that --resume runs it again.
+        if (e.signal) {
+            fs::remove_all(partial);
+            throw Interrupted(e.signal, e.what());
+        }
+        message = e.what();
     } catch (const InputError& e) {
         message = e.what();
     } catch (const RunError& e) {

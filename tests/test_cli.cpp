@@ -371,6 +371,49 @@ TEST(Cli, CalibrateRefusesAPressDepthOutsideTheSection) {
     }
 }
 
+// A sweep sent SIGTERM stops the cases running at their next step: exit
+// status 143, the finished cases recorded (summary.csv, their folders), the
+// interrupted ones not, and --resume runs the rest.
+TEST(Cli, SweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
+    const std::string study = scratch("many_cases.xml").string();
+    {
+        std::ofstream f(study);
+        f << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<study model=\"" << kModel << "\" fidelity=\"reduced\">\n";
+        for (int i = 0; i < 30; ++i)
+            f << "  <case name=\"c" << i << "\"><set path=\"launch_bar@angle\" value=\"" << 30 + 0.5 * i
+              << " deg\"/></case>\n";
+        f << "</study>\n";
+    }
+    const fs::path out = scratch("many_cases_out");
+    const std::string cmd = std::string(CATAPULT_BINARY) + " sweep " + study + " --jobs 2 --quiet --out " +
+                            out.string() + " > /dev/null 2>&1 & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo $?";
+    FILE* p = popen(cmd.c_str(), "r");
+    ASSERT_NE(p, nullptr);
+    std::array<char, 256> buf{};
+    std::string status;
+    while (fgets(buf.data(), buf.size(), p)) status += buf.data();
+    pclose(p);
+    EXPECT_EQ(std::stoi(status), 143) << status;
+    int recorded = 0;
+    for (const auto& e : fs::directory_iterator(out / "cases")) {
+        EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+        EXPECT_TRUE(fs::exists(e.path() / "summary.json")) << e.path() << ": a recorded case is a finished one";
+        ++recorded;
+    }
+    EXPECT_LT(recorded, 30) << "the signal came before the sweep's end";
+    std::istringstream csv(readFile((out / "summary.csv").string()));
+    std::string line;
+    int rows = -1;
+    while (std::getline(csv, line)) rows += line.empty() ? 0 : 1;
+    EXPECT_EQ(rows, recorded);
+    const Result r = run("sweep " + study + " --jobs 2 --quiet --resume --out " + out.string());
+    EXPECT_EQ(r.status, 0) << r.output;
+    std::istringstream all(readFile((out / "summary.csv").string()));
+    int ok = 0;
+    while (std::getline(all, line)) ok += line.find(",ok,") != std::string::npos;
+    EXPECT_EQ(ok, 30);
+}
+
 // What catapult set and catapult calibrate write is well-formed for strict
 // parsers (xmllint), comments and layout kept; a model that is not
 // (a double hyphen in a comment) is refused with its line, nothing written.
