@@ -368,14 +368,7 @@ ModelDocument::ModelDocument(std::string text, std::string name)
     }
 }
 
-ModelDocument ModelDocument::load(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, 0, "cannot open the model file");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw InputError(path, 0, "cannot read the model file");
-    return ModelDocument(text.str(), path);
-}
+ModelDocument ModelDocument::load(const std::string& path) { return ModelDocument(readXmlFile(path, "model file"), path); }
 
 ModelDocument ModelDocument::parse(const std::string& text, const std::string& name) {
     return ModelDocument(text, name);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string_view>
@@ -206,13 +207,21 @@ void requireStrictXml(const std::string& text, const std::string& file) {
     }
 }
 
-std::string readStrictXmlFile(const std::string& path, const std::string& what) {
+std::string readXmlFile(const std::string& path, const std::string& what) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status))
+        throw InputError(path, 0, "the " + what + " is not a regular file (a folder or a device)");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "cannot open the " + what);
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw InputError(path, 0, "cannot read the " + what);
-    std::string s = text.str();
+    return text.str();
+}
+
+std::string readStrictXmlFile(const std::string& path, const std::string& what) {
+    std::string s = readXmlFile(path, what);
     requireStrictXml(s, path);
     return s;
 }

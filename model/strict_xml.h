@@ -17,6 +17,11 @@ namespace catapult {
 /// for the first breach of the rules above in `text`.
 void requireStrictXml(const std::string& text, const std::string& file);
 
+/// The bytes of the file at `path`; `what` names it in the messages. Throws
+/// InputError if it is not a regular file (a folder, a device such as
+/// /dev/zero) or cannot be read.
+std::string readXmlFile(const std::string& path, const std::string& what);
+
 /// The text of the XML file at `path`, checked by requireStrictXml. `what`
 /// names the file in the messages ("model file", "study file"). Throws
 /// InputError if it cannot be read.

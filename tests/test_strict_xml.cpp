@@ -252,3 +252,23 @@ TEST(ModelSchema, ShippedModelsValidateAndMistakesAreCaught) {
 
 }  // namespace
 }  // namespace catapult
+
+namespace catapult {
+namespace {
+
+// A folder or a device named as a model or study is refused at once (a
+// device such as /dev/zero would otherwise be read without end).
+TEST(StrictXml, AFolderOrADeviceIsNoModelFile) {
+    for (const std::string path : {std::string("/dev/zero"), std::string(CATAPULT_SOURCE_DIR) + "/data"}) {
+        try {
+            ModelDocument::load(path);
+            ADD_FAILURE() << path << " accepted";
+        } catch (const InputError& e) {
+            EXPECT_NE(e.detail.find("not a regular file"), std::string::npos) << e.what();
+        }
+        EXPECT_THROW(readStrictXmlFile(path, "study file"), InputError) << path;
+    }
+}
+
+}  // namespace
+}  // namespace catapult
