@@ -61,8 +61,8 @@ fe::RigidMotion wheelMotion(const LaunchModel& m, const State& s, std::size_t ge
 fe::FeTyre inflatedTyre(const ModelSpec& spec, std::size_t gear) {
     const fe::FeTyreParams p = feTyreParams(spec, gear);
     fe::RigidMotion above;
-    above.R = Eigen::AngleAxisd(-Pi / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();  // axle along the deck's y
-    above.p = Eigen::Vector3d(0, 0, 2.0 * p.geometry.outer_radius);
+    above.R = ::Eigen::AngleAxisd(-Pi / 2, ::Eigen::Vector3d::UnitX()).toRotationMatrix();  // axle along the deck's y
+    above.p = ::Eigen::Vector3d(0, 0, 2.0 * p.geometry.outer_radius);
     try {
         fe::FeTyre t(p, above);
         t.inflate();

@@ -96,22 +96,22 @@ public:
     void solve(State& s) const {
         s.updU() = 0;
         s.updZ() = 0;
-        Eigen::VectorXd x = unknowns(s), F = residual(s, x);
+        ::Eigen::VectorXd x = unknowns(s), F = residual(s, x);
         double merit = w_.cwiseProduct(F).norm();
-        Eigen::MatrixXd J(n_, n_);
+        ::Eigen::MatrixXd J(n_, n_);
         for (int it = 0; it < kMaxNewton && merit >= kMeritTolerance; ++it) {
             for (int j = 0; j < n_; ++j) {
-                Eigen::VectorXd xp = x, xm = x;
+                ::Eigen::VectorXd xp = x, xm = x;
                 xp[j] += kStep;
                 xm[j] -= kStep;
                 J.col(j) = (residual(s, xp) - residual(s, xm)) / (2 * kStep);
             }
-            Eigen::VectorXd dx = J.partialPivLu().solve(-F);
+            ::Eigen::VectorXd dx = J.partialPivLu().solve(-F);
             if (!dx.allFinite()) break;
             const double big = dx.cwiseAbs().maxCoeff();
             if (big > kMaxMove) dx *= kMaxMove / big;
             double lambda = 1.0;
-            Eigen::VectorXd xt, Ft;
+            ::Eigen::VectorXd xt, Ft;
             double mt = merit;
             for (int ls = 0; ls < 40; ++ls, lambda *= 0.5) {
                 xt = x + lambda * dx;
@@ -136,10 +136,10 @@ private:
     static constexpr double kMaxMove = 0.05;          // m or rad per Newton step
     static constexpr double kMeritTolerance = 1e-10;  // of the weight
 
-    Eigen::VectorXd unknowns(const State& s) const {
+    ::Eigen::VectorXd unknowns(const State& s) const {
         m_.system.realize(s, Stage::Position);
         const Transform& X = m_.fuselage.getBodyTransform(s);
-        Eigen::VectorXd x(n_);
+        ::Eigen::VectorXd x(n_);
         int k = 0;
         x[k++] = pitchAngle(X.R());
         if (!hold_x_) x[k++] = X.p()[0];
@@ -149,7 +149,7 @@ private:
         return x;
     }
 
-    Eigen::VectorXd residual(State& s, const Eigen::VectorXd& x) const {
+    ::Eigen::VectorXd residual(State& s, const ::Eigen::VectorXd& x) const {
         int k = 0;
         const double theta = x[k++];
         const double px = hold_x_ ? x0_ : x[k++];
@@ -158,7 +158,7 @@ private:
         for (const auto& p : m_.pistons) p.setOneQ(s, 0, x[k++]);
         m_.system.realize(s, Stage::Acceleration);
         const Vector& udot = s.getUDot();
-        Eigen::VectorXd F(n_);
+        ::Eigen::VectorXd F(n_);
         k = 0;
         F[k++] = udot[m_.launch_bar.getFirstUIndex(s) + 1];  // bar about the deck's y
         if (!hold_x_) F[k++] = udot[m_.shuttle.getFirstUIndex(s)];
@@ -170,7 +170,7 @@ private:
     const LaunchModel& m_;
     bool hold_x_;
     int n_ = 0;
-    Eigen::VectorXd w_;
+    ::Eigen::VectorXd w_;
     mutable double x0_ = 0;
 };
 

@@ -37,8 +37,10 @@ bool runsV4() {
 bool runsV3() {
     __builtin_cpu_init();
 #if defined(__clang__)
+    // (Clang 14 knows no "f16c" here; every processor with AVX2 and FMA has
+    // it, and the kernels convert no half-precision numbers.)
     return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi") &&
-           __builtin_cpu_supports("bmi2") && __builtin_cpu_supports("f16c");
+           __builtin_cpu_supports("bmi2");
 #else
     return __builtin_cpu_supports("x86-64-v3");
 #endif
