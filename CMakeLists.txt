@@ -44,6 +44,16 @@ if(CATAPULT_WITH_MPI)
   endif()
 endif()
 
+# The libFuzzer targets of fuzz/ (Clang; scripts/fuzz.sh), every file we
+# compile with AddressSanitizer and UndefinedBehaviorSanitizer (the libraries
+# from Debian stay as they are).
+option(CATAPULT_FUZZ "Build the libFuzzer targets (Clang)" OFF)
+if(CATAPULT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 # GCC bug 105593 (the false "may be used uninitialized" in avx512fintrin.h,
 # where the AVX-512 kernels or Eigen's AVX-512 code are inlined), fixed in 12.3.
@@ -58,6 +68,10 @@ add_subdirectory(study)
 if(CATAPULT_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
+endif()
+
+if(CATAPULT_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 if(CATAPULT_BUILD_TESTS)
