@@ -414,6 +414,30 @@ TEST(Cli, SweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
     EXPECT_EQ(ok, 30);
 }
 
+// A full-fidelity run is repeatable bit for bit: the same input twice, the
+// same rows to the last digit and the same summary but for its wall times
+// (the FE tyres and the pin on their threads, the mirror pairs integrated
+// once: nothing depends on which thread ran first).
+TEST(Cli, FullFidelityRunsAreBitForBitRepeatable) {
+    std::string csv[2];
+    nlohmann::json summary[2];
+    for (int k = 0; k < 2; ++k) {
+        const fs::path dir = scratch("repeat_" + std::to_string(k));
+        const Result r = run("run " + kModel + " --quiet --out " + dir.string() + " --set 'simulation@t_end=0.08 s'");
+        ASSERT_EQ(r.status, 0) << r.output;
+        csv[k] = readFile((dir / "timeseries.csv").string());
+        summary[k] = nlohmann::json::parse(readFile((dir / "summary.json").string()));
+        for (auto it = summary[k].begin(); it != summary[k].end();) {
+            if (it.key().find("wall_time") != std::string::npos) it = summary[k].erase(it);
+            else ++it;
+        }
+    }
+    EXPECT_GT(csv[0].size(), 1000u);
+    EXPECT_EQ(summary[0]["fidelity"], "full");
+    EXPECT_TRUE(csv[0] == csv[1]) << "the rows differ";
+    EXPECT_EQ(summary[0], summary[1]);
+}
+
 // What catapult set and catapult calibrate write is well-formed for strict
 // parsers (xmllint), comments and layout kept; a model that is not
 // (a double hyphen in a comment) is refused with its line, nothing written.
