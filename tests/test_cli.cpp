@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -293,6 +294,20 @@ Rows timeseriesRows(const fs::path& dir) {
     return r;
 }
 
+// The program with these arguments sent SIGTERM after `seconds`: its exit
+// status (−1 if it could not be started).
+int statusWhenSignalled(const std::string& args, double seconds) {
+    const std::string cmd = std::string(CATAPULT_BINARY) + " " + args + " > /dev/null 2>&1 & pid=$!; sleep " +
+                            std::to_string(seconds) + "; kill -TERM $pid; wait $pid; echo $?";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return -1;
+    std::array<char, 256> buf{};
+    std::string out;
+    while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+    pclose(p);
+    return out.empty() ? -1 : std::stoi(out);
+}
+
 // No file of the folder is a temporary left half-written.
 void expectNoTemporaries(const fs::path& dir) {
     for (const auto& e : fs::directory_iterator(dir))
@@ -331,16 +346,16 @@ TEST(Cli, RunThatGoesWrongExitsOneNamingComponentAndTimeAndKeepsItsRows) {
 // at its time limit does) stops at its next step with exit status 143 and
 // keeps its rows, marked interrupted; a completed run says ok.
 TEST(Cli, RunSignalledMidRunKeepsItsRowsMarkedInterrupted) {
+    // The signal must come once the launch is stepping, after the FE tyres'
+    // set-up: as long as a run of two steps takes here (7 s on an idle
+    // 2-core machine, twice that loaded), and half as long again.
+    const auto t0 = std::chrono::steady_clock::now();
+    const Result setup = run("run " + kModel + " --quiet --out " + scratch("run_setup_only").string() +
+                             " --set 'simulation@t_end=0.002 s'");
+    ASSERT_EQ(setup.status, 0) << setup.output;
+    const double setup_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const fs::path dir = scratch("run_interrupted");
-    const std::string cmd = std::string(CATAPULT_BINARY) + " run " + kModel + " --quiet --out " + dir.string() +
-                            " > /dev/null 2>&1 & pid=$!; sleep 14; kill -TERM $pid; wait $pid; echo $?";
-    FILE* p = popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    std::array<char, 256> buf{};
-    std::string out;
-    while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-    pclose(p);
-    EXPECT_EQ(std::stoi(out), 143) << out;
+    EXPECT_EQ(statusWhenSignalled("run " + kModel + " --quiet --out " + dir.string(), 1.5 * setup_s + 3.0), 143);
     ASSERT_TRUE(fs::exists(dir / "summary.json"));
     const nlohmann::json j = nlohmann::json::parse(readFile((dir / "summary.json").string()));
     EXPECT_EQ(j["status"], "interrupted");
@@ -385,15 +400,7 @@ TEST(Cli, SweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
         f << "</study>\n";
     }
     const fs::path out = scratch("many_cases_out");
-    const std::string cmd = std::string(CATAPULT_BINARY) + " sweep " + study + " --jobs 2 --quiet --out " +
-                            out.string() + " > /dev/null 2>&1 & pid=$!; sleep 1.5; kill -TERM $pid; wait $pid; echo $?";
-    FILE* p = popen(cmd.c_str(), "r");
-    ASSERT_NE(p, nullptr);
-    std::array<char, 256> buf{};
-    std::string status;
-    while (fgets(buf.data(), buf.size(), p)) status += buf.data();
-    pclose(p);
-    EXPECT_EQ(std::stoi(status), 143) << status;
+    EXPECT_EQ(statusWhenSignalled("sweep " + study + " --jobs 2 --quiet --out " + out.string(), 1.5), 143);
     int recorded = 0;
     for (const auto& e : fs::directory_iterator(out / "cases")) {
         EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
