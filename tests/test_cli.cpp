@@ -445,6 +445,42 @@ TEST(Cli, FullFidelityRunsAreBitForBitRepeatable) {
     EXPECT_EQ(summary[0], summary[1]);
 }
 
+// A full-fidelity sweep gives the same results on one thread and on two
+// (each case's FE tyres on threads of their own): the summary.csv rows
+// equal but for the wall times.
+TEST(Cli, FullFidelitySweepIsIndependentOfJobs) {
+    const std::string study = scratch("full_jobs.xml").string();
+    std::ofstream(study) << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<study model=\"" << kModel
+                         << "\" fidelity=\"full\">\n  <set path=\"simulation@t_end\" value=\"0.04 s\"/>\n"
+                         << "  <case name=\"a\"><set path=\"launch_bar@angle\" value=\"35 deg\"/></case>\n"
+                         << "  <case name=\"b\"><set path=\"launch_bar@angle\" value=\"42 deg\"/></case>\n</study>\n";
+    std::vector<std::string> rows[2];
+    for (int jobs = 1; jobs <= 2; ++jobs) {
+        const fs::path out = scratch("full_jobs_" + std::to_string(jobs));
+        const Result r = run("sweep " + study + " --quiet --jobs " + std::to_string(jobs) + " --out " + out.string());
+        ASSERT_EQ(r.status, 0) << r.output;
+        std::istringstream csv(readFile((out / "summary.csv").string()));
+        std::string header, line;
+        std::getline(csv, header);
+        // The wall-time columns out: every field whose header names a wall time.
+        std::vector<bool> keep;
+        {
+            std::istringstream h(header);
+            for (std::string field; std::getline(h, field, ',');) keep.push_back(field.find("wall_time") == std::string::npos);
+        }
+        while (std::getline(csv, line)) {
+            std::istringstream l(line);
+            std::string kept, field;
+            for (std::size_t i = 0; std::getline(l, field, ','); ++i)
+                if (i >= keep.size() || keep[i]) kept += field + ",";
+            rows[jobs - 1].push_back(kept);
+        }
+    }
+    ASSERT_EQ(rows[0].size(), 2u);
+    EXPECT_EQ(rows[0], rows[1]);
+    EXPECT_NE(rows[0][0].find(",ok,"), std::string::npos) << rows[0][0];
+}
+
 // What catapult set and catapult calibrate write is well-formed for strict
 // parsers (xmllint), comments and layout kept; a model that is not
 // (a double hyphen in a comment) is refused with its line, nothing written.
