@@ -70,7 +70,7 @@ int runCommand(const std::string& model, const std::string& out, const std::vect
         // status, message, stopped_at_s); the meshes written so far kept
         // beside it.
         writeRunFolder(dir, stop.partial, doc.text());
-        if (vtk) {
+        if (vtk && std::filesystem::exists(vtk_partial)) {
             std::filesystem::remove_all(std::filesystem::path(dir) / "vtk");
             std::filesystem::rename(vtk_partial, std::filesystem::path(dir) / "vtk");
         }

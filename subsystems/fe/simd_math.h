@@ -5,7 +5,7 @@
 // elastic–plastic kernel (plastic_hex8_kernel.h), and the lane masks'
 // any-of. No library calls: the logarithm and the exponential are reduced to
 // a power of two and a polynomial here, so that every target runs them in its
-// own registers. Accuracy (test PlasticHex8Kernel.LaneMathMatchesLibm, on
+// own registers. Accuracy (test PlasticHex8Kernel.LaneMathMatchesTheCLibrary, on
 // every target): within 4 ulp of the C library's log and exp over the ranges
 // the kernel uses.
 
