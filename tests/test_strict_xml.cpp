@@ -130,7 +130,9 @@ TEST(StrictXml, AcceptsValidCornerCasesAsXmllintDoes) {
     for (const auto& [name, text] : validCases()) {
         SCOPED_TRACE(name);
         EXPECT_NO_THROW(requireStrictXml(text, "m.xml"));
-        if (lint) EXPECT_EQ(xmllint(text, "strict_valid_" + std::to_string(k++) + ".xml").status, 0);
+        if (lint) {
+            EXPECT_EQ(xmllint(text, "strict_valid_" + std::to_string(k++) + ".xml").status, 0);
+        }
     }
 }
 
@@ -259,7 +261,7 @@ namespace {
 // A folder or a device named as a model or study is refused at once (a
 // device such as /dev/zero would otherwise be read without end).
 TEST(StrictXml, AFolderOrADeviceIsNoModelFile) {
-    for (const std::string path : {std::string("/dev/zero"), std::string(CATAPULT_SOURCE_DIR) + "/data"}) {
+    for (const std::string& path : {std::string("/dev/zero"), std::string(CATAPULT_SOURCE_DIR) + "/data"}) {
         try {
             ModelDocument::load(path);
             ADD_FAILURE() << path << " accepted";

@@ -199,9 +199,9 @@ FE_SIMD_ALWAYS_INLINE void plasticSlice(const detail::PlasticHex8Data<detail::Pa
     const Lane min_det = minOf(J, minCornerDetF(xs, el.inv_det0, at));
 
     // The lanes evaluated here: real, live, and their history.
-    Lane s_e;
-    Sym Cp;
-    Lane ep;
+    Lane s_e{};
+    Sym Cp{};
+    Lane ep{};
     #pragma GCC unroll 8
     for (int l = 0; l < kW; ++l) {
         const int e = first + (l < lanes ? l : lanes - 1);
