@@ -166,6 +166,14 @@ FE_SIMD_ALWAYS_INLINE void principalValues(Sym S, Lane (&mu)[3]) {
 }
 
 // One slice of W elements from `first` on, the first `lanes` of them real.
+// (GCC for aarch64 takes the lanes filled one by one below, every one of
+// them written before any is read, for reads of unset lanes
+// (-Wmaybe-uninitialized); filling them through a buffer instead measured
+// 7 % slower on avx2.)
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <bool kViscous>
 FE_SIMD_ALWAYS_INLINE void plasticSlice(const detail::PlasticHex8Data<detail::Pack>& el, SliceOf<Lane> at,
                                         const LaneNodes<Lane>& c, int lanes, int first,
@@ -401,6 +409,10 @@ FE_SIMD_ALWAYS_INLINE void plasticSlice(const detail::PlasticHex8Data<detail::Pa
         totals.elastic_energy += weight[l] * (vol[l] * W[l] + U_hg[l]);
     }
 }
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 }  // namespace pin
 
