@@ -250,8 +250,9 @@ std::string Attribute::allowed() const {
     const std::string suffix = unit.empty() ? "" : " " + unit;
     const double scale = units::parseUnit(unit).scale;
     if (low && high) {
-        return std::string(min.open ? "(" : "[") + units::formatNumber(min.value / scale) + ", " +
-               units::formatNumber(max.value / scale) + (max.open ? ")" : "]") + suffix;
+        const int digits = kind == Kind::Integer ? 10 : 6;  // a whole number's bound in full
+        return std::string(min.open ? "(" : "[") + units::formatNumber(min.value / scale, digits) + ", " +
+               units::formatNumber(max.value / scale, digits) + (max.open ? ")" : "]") + suffix;
     }
     if (low) return std::string(min.open ? "> " : ">= ") + boundText(*this, min.value);
     if (high) return std::string(max.open ? "< " : "<= ") + boundText(*this, max.value);
@@ -260,6 +261,7 @@ std::string Attribute::allowed() const {
 
 std::string Attribute::defaultText() const {
     if (required) return "required";
+    if (!default_note.empty()) return default_note;
     switch (kind) {
         case Kind::Choice: return default_choice;
         case Kind::Key: return "required";
@@ -307,8 +309,11 @@ int readInteger(const Attribute& a, std::string_view text) {
     const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
     if (t.empty() || ec != std::errc() || end != t.data() + t.size())
         throw units::ValueError("'" + std::string(t) + "' is not a whole number");
-    if (v < a.min.value || v > a.max.value)
-        throw units::ValueError(std::string(t) + " is not in " + a.allowed());
+    if (v < a.min.value || v > a.max.value) {
+        // "3 is not in [1, 2]"; with one end only, "0 is not >= 1".
+        const bool both = std::isfinite(a.min.value) && std::isfinite(a.max.value);
+        throw units::ValueError(std::string(t) + (both ? " is not in " : " is not ") + a.allowed());
+    }
     return v;
 }
 

@@ -51,6 +51,12 @@ struct Attribute {
     Bound max{std::numeric_limits<double>::infinity(), false};
     std::vector<std::string> choices;  ///< Choice, Key
     std::string meaning;
+    /// The unit in words where it is not fixed but set by the context (a
+    /// study file's bound is in its model path's unit); shown by the schema.
+    std::string unit_note;
+    /// The default in words where it is computed, not a value (a design
+    /// variable's scale: a tenth of its range); shown by defaultText().
+    std::string default_note;
 
     /// Unit of a number written without one: SI (""), angles in the display unit.
     std::string_view bareUnit() const;

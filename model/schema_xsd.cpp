@@ -36,22 +36,26 @@ const char* kindType(Kind k) {
 
 std::string documentation(const Attribute& a) {
     std::string d = a.meaning;
-    if (a.kind == Kind::Real) d += ". Unit: " + (a.unit.empty() ? std::string("dimensionless") : a.unit);
+    if (!a.unit_note.empty())
+        d += ". Unit: " + a.unit_note;
+    else if (a.kind == Kind::Real)
+        d += ". Unit: " + (a.unit.empty() ? std::string("dimensionless") : a.unit);
     const std::string allowed = a.allowed();
-    if (!allowed.empty()) d += ". Allowed: " + allowed;
-    d += ". Default: " + a.defaultText() + ".";
+    // A number's range only where the table has one ("any" says nothing).
+    if (!allowed.empty() && allowed != "any" && allowed != "text") d += ". Allowed: " + allowed;
+    d += a.required ? std::string(". Required.") : ". Default: " + a.defaultText() + ".";
     return d;
 }
 
 }  // namespace
 
-std::string modelXsd() {
+std::string xsd(const std::vector<const Element*>& tables, const std::string& kind) {
     std::ostringstream x;
     x << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-         "<!-- The catapult model file's XML Schema, generated from the reader's own tables by\n"
-         "     catapult schema model. The reader checks more (units, ranges, cross-checks). -->\n"
+         "<!-- The catapult " << kind << " file's XML Schema, generated from the reader's own tables by\n"
+         "     catapult schema " << kind << ". The reader checks more (units, ranges, cross-checks). -->\n"
          "<xs:schema xmlns:xs=\"http://www.w3.org/2001/XMLSchema\">\n"
-         "  <xs:element name=\"" << root().name << "\" type=\"" << root().name << "_type\"/>\n"
+         "  <xs:element name=\"" << tables.front()->name << "\" type=\"" << tables.front()->name << "_type\"/>\n"
          "  <!-- A number, optionally with a unit: 20000 kg, 3.0e-4 m^2, 35 deg, 0.30 -->\n"
          "  <xs:simpleType name=\"catapult_quantity\">\n"
          "    <xs:restriction base=\"xs:string\">\n"
@@ -63,7 +67,7 @@ std::string modelXsd() {
          "      <xs:pattern value=\"\\s*[+\\-]?[0-9]+\\s*\"/>\n"
          "    </xs:restriction>\n"
          "  </xs:simpleType>\n";
-    for (const Element* e : elements()) {
+    for (const Element* e : tables) {
         x << "  <xs:complexType name=\"" << e->name << "_type\">\n"
           << "    <xs:annotation><xs:documentation>" << xmlText(e->meaning) << "</xs:documentation></xs:annotation>\n";
         if (!e->children.empty()) {
@@ -93,5 +97,7 @@ std::string modelXsd() {
     x << "</xs:schema>\n";
     return x.str();
 }
+
+std::string modelXsd() { return xsd(elements(), "model"); }
 
 }  // namespace catapult::schema

@@ -9,8 +9,17 @@
 /// The reader's checks go further (units' dimensions, ranges, cross-checks);
 /// the schema never refuses what the reader accepts.
 #include <string>
+#include <vector>
 
 namespace catapult::schema {
+
+struct Element;
+
+/// The XSD of a file kind whose element tables are `tables`, the root
+/// first; element names must be unique among them (each is its own type,
+/// `NAME_type`). `kind` names the file kind in the header comment
+/// ("model", for `catapult schema model`).
+std::string xsd(const std::vector<const Element*>& tables, const std::string& kind);
 
 /// The model file's XSD, a well-formed XML document.
 std::string modelXsd();

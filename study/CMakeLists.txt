@@ -18,6 +18,7 @@ add_library(study STATIC
   run_metrics.cpp
   stepper.cpp
   study_file.cpp
+  study_schema.cpp
   sweep.cpp
   xml_input.cpp
 )

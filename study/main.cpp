@@ -28,6 +28,7 @@
 #include "study/optimization_file.h"
 #include "study/optimize.h"
 #include "model/schema_xsd.h"
+#include "study/study_schema.h"
 #include "study/interrupt.h"
 #include "study/outputs.h"
 #include "study/study_file.h"
@@ -303,7 +304,9 @@ int main(int argc, char** argv) {
 
     std::string schema_kind;
     auto* schema_cmd = app.add_subcommand("schema", "print the XML Schema (XSD) of a file kind, for XML editors");
-    schema_cmd->add_option("KIND", schema_kind, "model")->required()->check(CLI::IsMember({"model"}));
+    schema_cmd->add_option("KIND", schema_kind, "model, study or optimization")
+        ->required()
+        ->check(CLI::IsMember({"model", "study", "optimization"}));
 
     auto* get = app.add_subcommand("get", "print a value of a model by path");
     get->add_option("MODEL", model, "model file (.xml)")->required();
@@ -379,7 +382,9 @@ int main(int argc, char** argv) {
         if (run->parsed()) return runCommand(model, out, sets, fidelity, quiet, vtk);
         if (calibrate->parsed()) return calibrateCommand(model, outfile, quiet, pin_only, depth);
         if (schema_cmd->parsed()) {
-            std::cout << schema::modelXsd();
+            std::cout << (schema_kind == "model"   ? schema::modelXsd()
+                          : schema_kind == "study" ? study_schema::studyXsd()
+                                                   : study_schema::optimizationXsd());
             return 0;
         }
         if (check->parsed()) {

@@ -15,6 +15,7 @@
 #include "model/reader.h"
 #include "model/schema.h"
 #include "model/units.h"
+#include "study/study_schema.h"
 #include "study/xml_input.h"
 
 namespace catapult {
@@ -39,6 +40,11 @@ const std::vector<std::string>& optimizableSeriesColumns() {
     return columns;
 }
 
+const std::vector<std::string>& optimizationEvents() {
+    static const std::vector<std::string> names{"start", "release", "stroke_end", "separation", "nlg_liftoff", "liftoff"};
+    return names;
+}
+
 namespace {
 
 using tinyxml2::XMLElement;
@@ -46,10 +52,7 @@ using tinyxml2::XMLElement;
 const std::vector<std::string>& summaryKeys() { return optimizableSummaryKeys(); }
 const std::vector<std::string>& seriesColumns() { return optimizableSeriesColumns(); }
 
-const std::vector<std::string>& events() {
-    static const std::vector<std::string> names{"start", "release", "stroke_end", "separation", "nlg_liftoff", "liftoff"};
-    return names;
-}
+const std::vector<std::string>& events() { return optimizationEvents(); }
 
 std::string join(const std::vector<std::string>& names) {
     std::string out;
@@ -100,14 +103,17 @@ public:
     }
 
     // metric="KEY", or series="COLUMN" event="E" at="T"; `extra` are the element's other attributes.
-    Metric metric(const XMLElement* e, std::set<std::string> extra) const {
+    // The element's table admits both forms; a mixture is refused here.
+    Metric metric(const XMLElement* e) const {
+        allow(e, study_schema::optimizationElement(e->Name()));
         if (e->Attribute("series")) {
-            extra.insert({"series", "event", "at"});
-            allow(e, extra, {});
+            if (e->Attribute("metric"))
+                fail(e, fmt::format("<{}> takes metric=\"...\", or series=\"...\" with event and at, not both", e->Name()));
             return seriesMetric(e, e);
         }
-        extra.insert("metric");
-        allow(e, extra, {});
+        for (const char* timed : {"event", "at"})
+            if (e->Attribute(timed))
+                fail(e, fmt::format("<{}> attribute '{}' goes with series=\"...\", not with metric=\"...\"", e->Name(), timed));
         Metric m;
         m.line = e->GetLineNum();
         m.key = required(e, "metric", "a summary key such as max_nlg_force_N, or series=\"...\" with event and at");
@@ -119,7 +125,7 @@ public:
     }
 
     DesignVariable variable(const XMLElement* e, const ModelDocument& doc) const {
-        allow(e, {"path", "lower", "upper", "start", "scale"}, {});
+        allow(e, study_schema::optimizationElement("variable"));
         DesignVariable v;
         v.line = e->GetLineNum();
         v.path = required(e, "path", "a model path, e.g. launch_bar@angle");
@@ -175,15 +181,15 @@ public:
         const std::string name = e->Name();
         if (name == "target") {
             t.kind = ObjectiveTerm::Kind::Target;
-            t.metrics.push_back(metric(e, {"value", "tolerance"}));
+            t.metrics.push_back(metric(e));
             const std::string& unit = t.metrics[0].unit;
             t.values.push_back(quantity(e, "value", unit, "the target value"));
             t.scale = positiveQuantity(e, "tolerance", unit, "the miss that counts as 1 in the objective");
         } else if (name == "profile") {
             t.kind = ObjectiveTerm::Kind::Profile;
-            allow(e, {"series", "event", "tolerance"}, {"point"});
+            allow(e, study_schema::optimizationElement("profile"));
             for (const XMLElement* p = e->FirstChildElement("point"); p; p = p->NextSiblingElement("point")) {
-                allow(p, {"at", "value"}, {});
+                allow(p, study_schema::optimizationElement("point"));
                 // Each point is the profile's series at its own time after the profile's event.
                 const Metric m = seriesMetric(e, p);
                 t.values.push_back(quantity(p, "value", m.unit, "the target value at that time"));
@@ -193,7 +199,7 @@ public:
             t.scale = positiveQuantity(e, "tolerance", t.metrics[0].unit, "the miss that counts as 1 in the objective");
         } else {
             t.kind = name == "minimize" ? ObjectiveTerm::Kind::Minimize : ObjectiveTerm::Kind::Maximize;
-            t.metrics.push_back(metric(e, {"scale"}));
+            t.metrics.push_back(metric(e));
             t.scale = positiveQuantity(e, "scale", t.metrics[0].unit, "the metric's typical magnitude");
         }
         return t;
@@ -202,7 +208,7 @@ public:
     OptimizationConstraint constraint(const XMLElement* e) const {
         OptimizationConstraint c;
         c.line = e->GetLineNum();
-        c.metric = metric(e, {"lower", "upper", "scale"});
+        c.metric = metric(e);
         const std::string& unit = c.metric.unit;
         if (!e->Attribute("lower") && !e->Attribute("upper"))
             fail(e, fmt::format("<constraint> on {} needs lower, upper or both", c.metric.describe()));
@@ -227,8 +233,7 @@ public:
         const XMLElement* root = xml.RootElement();
         if (!root || std::string(root->Name()) != "optimization")
             fail(root, "the root element must be <optimization> (a model, design variables, an objective)");
-        allow(root, {"model", "fidelity", "verify", "name"},
-              {"set", "variable", "objective", "constraint", "finite_differences", "ipopt"});
+        allow(root, study_schema::optimizationElement("optimization"));
         OptimizationStudy s;
         s.file = file_;
         s.line = root->GetLineNum();
@@ -266,7 +271,7 @@ public:
             }
         }();
         for (const XMLElement* e = root->FirstChildElement("set"); e; e = e->NextSiblingElement("set")) {
-            allow(e, {"path", "value"}, {});
+            allow(e, study_schema::optimizationElement("set"));
             const std::string assignment = required(e, "path", "a model path") + "=" + required(e, "value", "the value with its unit");
             try {
                 applyOverrides(doc, {assignment});
@@ -294,7 +299,7 @@ public:
         const XMLElement* objective = root->FirstChildElement("objective");
         if (!objective) fail(root, "<optimization> has no <objective>");
         if (objective->NextSiblingElement("objective")) fail(objective->NextSiblingElement("objective"), "an optimisation has one <objective>");
-        allow(objective, {}, {"target", "profile", "minimize", "maximize"});
+        allow(objective, study_schema::optimizationElement("objective"));
         for (const XMLElement* e = objective->FirstChildElement(); e; e = e->NextSiblingElement()) s.objective.push_back(term(e));
         if (s.objective.empty()) fail(objective, "<objective> has no term (target, profile, minimize or maximize)");
 
@@ -312,42 +317,30 @@ public:
         for (const OptimizationConstraint& c : s.constraints) check_window(c.metric);
 
         if (const XMLElement* e = root->FirstChildElement("finite_differences")) {
-            allow(e, {"scheme", "relative_step"}, {});
+            const schema::Element& table = study_schema::optimizationElement("finite_differences");
+            allow(e, table);
             if (const char* scheme = e->Attribute("scheme")) {
                 const std::string sch = trimmed(scheme);
                 if (sch == "central") s.settings.scheme = DifferenceScheme::Central;
                 else if (sch == "forward") s.settings.scheme = DifferenceScheme::Forward;
                 else fail(e, fmt::format("<finite_differences> scheme '{}' is not central or forward", sch));
             }
-            if (e->Attribute("relative_step")) {
-                s.settings.relative_step = positiveQuantity(e, "relative_step", "", "the step over each variable's scale");
-                if (s.settings.relative_step > 0.5)
-                    fail(e, "<finite_differences> relative_step must be at most 0.5 (a step of half the scale is no derivative)");
-            }
+            if (e->Attribute("relative_step")) s.settings.relative_step = plainNumber(e, table, "relative_step");
         }
         if (const XMLElement* e = root->FirstChildElement("ipopt")) {
-            allow(e, {"tolerance", "acceptable_tolerance", "acceptable_iterations", "acceptable_objective_change",
-                      "constraint_tolerance", "max_iterations", "print_level"}, {});
-            if (e->Attribute("acceptable_iterations")) {
-                s.settings.acceptable_iterations = e->IntAttribute("acceptable_iterations", -1);
-                if (s.settings.acceptable_iterations < 1) fail(e, "<ipopt> acceptable_iterations must be a whole number ≥ 1");
-            }
+            const schema::Element& table = study_schema::optimizationElement("ipopt");
+            allow(e, table);
+            if (e->Attribute("acceptable_iterations"))
+                s.settings.acceptable_iterations = integer(e, table, "acceptable_iterations");
             if (e->Attribute("acceptable_objective_change"))
-                s.settings.acceptable_objective_change =
-                    positiveQuantity(e, "acceptable_objective_change", "", "Ipopt's acceptable_obj_change_tol");
-            if (e->Attribute("tolerance")) s.settings.tolerance = positiveQuantity(e, "tolerance", "", "Ipopt's tol");
+                s.settings.acceptable_objective_change = plainNumber(e, table, "acceptable_objective_change");
+            if (e->Attribute("tolerance")) s.settings.tolerance = plainNumber(e, table, "tolerance");
             if (e->Attribute("acceptable_tolerance"))
-                s.settings.acceptable_tolerance = positiveQuantity(e, "acceptable_tolerance", "", "Ipopt's acceptable_tol");
+                s.settings.acceptable_tolerance = plainNumber(e, table, "acceptable_tolerance");
             if (e->Attribute("constraint_tolerance"))
-                s.settings.constraint_tolerance = positiveQuantity(e, "constraint_tolerance", "", "Ipopt's constr_viol_tol");
-            if (e->Attribute("max_iterations")) {
-                s.settings.max_iterations = e->IntAttribute("max_iterations", 0);
-                if (s.settings.max_iterations < 1) fail(e, "<ipopt> max_iterations must be a whole number ≥ 1");
-            }
-            if (e->Attribute("print_level")) {
-                s.settings.print_level = e->IntAttribute("print_level", -1);
-                if (s.settings.print_level < 0 || s.settings.print_level > 12) fail(e, "<ipopt> print_level must be 0 to 12");
-            }
+                s.settings.constraint_tolerance = plainNumber(e, table, "constraint_tolerance");
+            if (e->Attribute("max_iterations")) s.settings.max_iterations = integer(e, table, "max_iterations");
+            if (e->Attribute("print_level")) s.settings.print_level = integer(e, table, "print_level");
         }
         return s;
     }

@@ -121,6 +121,8 @@ bool isOptimizationFile(const std::string& path);
 /// as metrics (interfaces.md's and the extras the launch writes).
 const std::vector<std::string>& optimizableSummaryKeys();
 const std::vector<std::string>& optimizableSeriesColumns();
+/// The events a series metric's time counts from (start is t = 0).
+const std::vector<std::string>& optimizationEvents();
 
 /// The unit of a summary key or series column by its suffix ("deg/s" for
 /// pitch_rate_dps, "" for a dimensionless key).

@@ -16,6 +16,7 @@
 
 #include "model/errors.h"
 #include "model/reader.h"
+#include "study/study_schema.h"
 #include "study/xml_input.h"
 
 namespace catapult {
@@ -41,7 +42,7 @@ public:
     explicit StudyReader(std::string file) : XmlInput(std::move(file)) {}
 
     Override set(const XMLElement* e) const {
-        allow(e, {"path", "value"}, {});
+        allow(e, study_schema::studyElement("set"));
         return {required(e, "path", "a model path, e.g. launch_bar@angle"),
                 required(e, "value", "the value with its unit, e.g. 45 deg"), e->GetLineNum()};
     }
@@ -69,12 +70,16 @@ public:
 
     // from/to (same unit), and points unless a Latin hypercube's axis.
     Axis axis(const XMLElement* e, bool with_points) const {
+        const schema::Element& table = study_schema::studyElement("axis");
+        allow(e, table);
         Axis a;
         a.line = e->GetLineNum();
         a.path = required(e, "path", "a model path, e.g. launch_bar@angle");
         if (const char* list = e->Attribute("values")) {
             if (!with_points) fail(e, "<axis> of a <latin_hypercube> takes from and to, not values");
-            allow(e, {"path", "values"}, {});
+            for (const char* range : {"from", "to", "points"})
+                if (e->Attribute(range))
+                    fail(e, fmt::format("<axis> takes values, or from, to and points, not both (drop '{}')", range));
             std::string item;
             const std::string text = list;
             for (std::size_t i = 0; i <= text.size(); ++i) {
@@ -88,7 +93,8 @@ public:
             if (a.values.empty()) fail(e, "<axis> values: no value (give one or more, separated by ';')");
             return a;
         }
-        allow(e, with_points ? std::set<std::string>{"path", "from", "to", "points"} : std::set<std::string>{"path", "from", "to"}, {});
+        if (!with_points && e->Attribute("points"))
+            fail(e, "<axis> of a <latin_hypercube> takes from and to, not points (its samples are the points)");
         const auto [from, unit] = number(e, "from");
         const auto [to, unit_to] = number(e, "to");
         if (unit != unit_to)
@@ -97,8 +103,7 @@ public:
         a.to = to;
         a.unit = unit;
         if (with_points) {
-            const int points = e->IntAttribute("points", 0);
-            if (points < 1) fail(e, "<axis> points must be at least 1 (a grid of no points runs nothing)");
+            const int points = integer(e, table, "points", "a grid of no points runs nothing");
             if (points == 1 && from != to) fail(e, "<axis> one point needs from = to");
             for (int i = 0; i < points; ++i)
                 a.values.push_back(valueText(points == 1 ? from : from + (to - from) * i / (points - 1), unit));
@@ -116,7 +121,7 @@ public:
         const XMLElement* root = doc.RootElement();
         if (!root || std::string(root->Name()) != "study")
             fail(root, "the root element must be <study> (a study file: a model and its cases)");
-        allow(root, {"model", "fidelity", "name"}, {"set", "case", "grid", "latin_hypercube"});
+        allow(root, study_schema::studyElement("study"));
         Study s;
         s.file = file_;
         s.model = besideFile(required(root, "model", "the base model file, relative to the study file"));
@@ -142,7 +147,7 @@ public:
         std::vector<Draft> drafts;
         if (root->FirstChildElement("case")) {
             for (const XMLElement* c = root->FirstChildElement("case"); c; c = c->NextSiblingElement("case")) {
-                allow(c, {"name"}, {"set"});
+                allow(c, study_schema::studyElement("case"));
                 Draft d{required(c, "name", "the case's name, its folder under cases/"), {}, c->GetLineNum()};
                 for (const XMLElement* e = c->FirstChildElement("set"); e; e = e->NextSiblingElement("set"))
                     d.overrides.push_back(set(e));
@@ -150,7 +155,7 @@ public:
             }
         } else if (const XMLElement* g = root->FirstChildElement("grid")) {
             if (g->NextSiblingElement("grid")) fail(g->NextSiblingElement("grid"), "a study has one <grid>");
-            allow(g, {}, {"axis"});
+            allow(g, study_schema::studyElement("grid"));
             std::vector<Axis> axes;
             for (const XMLElement* e = g->FirstChildElement("axis"); e; e = e->NextSiblingElement("axis"))
                 axes.push_back(axis(e, true));
@@ -172,10 +177,10 @@ public:
         } else {
             const XMLElement* h = root->FirstChildElement("latin_hypercube");
             if (h->NextSiblingElement("latin_hypercube")) fail(h->NextSiblingElement("latin_hypercube"), "a study has one <latin_hypercube>");
-            allow(h, {"samples", "seed"}, {"axis"});
-            const int samples = h->IntAttribute("samples", 0);
-            if (samples < 1) fail(h, "<latin_hypercube> samples must be at least 1");
-            const unsigned seed = h->UnsignedAttribute("seed", 1);
+            const schema::Element& table = study_schema::studyElement("latin_hypercube");
+            allow(h, table);
+            const int samples = integer(h, table, "samples");
+            const unsigned seed = h->Attribute("seed") ? static_cast<unsigned>(integer(h, table, "seed")) : 1u;
             std::vector<Axis> axes;
             for (const XMLElement* e = h->FirstChildElement("axis"); e; e = e->NextSiblingElement("axis"))
                 axes.push_back(axis(e, false));

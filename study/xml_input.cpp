@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <filesystem>
+#include <stdexcept>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
@@ -9,6 +11,7 @@
 
 #include "model/errors.h"
 #include "model/schema.h"
+#include "model/units.h"
 
 namespace catapult {
 
@@ -28,6 +31,43 @@ void XmlInput::allow(const tinyxml2::XMLElement* e, const std::set<std::string>&
             fail(c, fmt::format("<{}> is not allowed in <{}>{}", c->Name(), e->Name(),
                                 children.empty() ? std::string(" (it has no children)")
                                                  : schema::suggest(c->Name(), {children.begin(), children.end()}, true)));
+}
+
+namespace {
+
+bool xmlOwn(std::string_view name) { return name.substr(0, 5) == "xmlns" || name.substr(0, 4) == "xsi:"; }
+
+}  // namespace
+
+void XmlInput::allow(const tinyxml2::XMLElement* e, const schema::Element& table) const {
+    std::set<std::string> attributes, children(table.children.begin(), table.children.end());
+    for (const std::string& a : table.attributeNames()) attributes.insert(a);
+    for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next())
+        if (xmlOwn(a->Name())) attributes.insert(a->Name());
+    allow(e, attributes, children);
+}
+
+int XmlInput::integer(const tinyxml2::XMLElement* e, const schema::Element& table, const char* attribute,
+                      const std::string& why) const {
+    const schema::Attribute* a = table.attribute(attribute);
+    if (!a) throw std::logic_error(std::string("<") + table.name + "> has no table entry '" + attribute + "'");
+    const std::string text = required(e, attribute, a->meaning);
+    try {
+        return schema::readInteger(*a, text);
+    } catch (const units::ValueError& err) {
+        fail(e, fmt::format("<{}> attribute '{}': {}{}", e->Name(), attribute, err.what(), why.empty() ? "" : " (" + why + ")"));
+    }
+}
+
+double XmlInput::plainNumber(const tinyxml2::XMLElement* e, const schema::Element& table, const char* attribute) const {
+    const schema::Attribute* a = table.attribute(attribute);
+    if (!a) throw std::logic_error(std::string("<") + table.name + "> has no table entry '" + attribute + "'");
+    const std::string text = required(e, attribute, a->meaning);
+    try {
+        return schema::readReal(*a, text);
+    } catch (const units::ValueError& err) {
+        fail(e, fmt::format("<{}> attribute '{}': {}", e->Name(), attribute, err.what()));
+    }
 }
 
 std::string XmlInput::required(const tinyxml2::XMLElement* e, const char* attribute, const std::string& meaning) const {

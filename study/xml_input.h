@@ -13,6 +13,10 @@ class XMLElement;
 
 namespace catapult {
 
+namespace schema {
+struct Element;
+}
+
 class XmlInput {
 public:
     explicit XmlInput(std::string file) : file_(std::move(file)) {}
@@ -22,6 +26,17 @@ public:
     /// Fails on an attribute or child element of e that is not allowed.
     void allow(const tinyxml2::XMLElement* e, const std::set<std::string>& attributes,
                const std::set<std::string>& children) const;
+    /// The same with the attributes and children of e's table
+    /// (study/study_schema.h). Namespace declarations and the schema
+    /// instance's attributes (xmlns, xsi:noNamespaceSchemaLocation) are
+    /// XML's and always allowed.
+    void allow(const tinyxml2::XMLElement* e, const schema::Element& table) const;
+    /// `attribute` of e read as the whole number its table's entry allows;
+    /// fails, naming the range, on anything else. The attribute must be present.
+    int integer(const tinyxml2::XMLElement* e, const schema::Element& table, const char* attribute,
+                const std::string& why = {}) const;
+    /// `attribute` of e read as the dimensionless number its table allows.
+    double plainNumber(const tinyxml2::XMLElement* e, const schema::Element& table, const char* attribute) const;
     /// The attribute's text, trimmed; fails when absent or blank, saying `meaning`.
     std::string required(const tinyxml2::XMLElement* e, const char* attribute, const std::string& meaning) const;
     /// `path` as written in the file, resolved against the file's folder.

@@ -30,6 +30,7 @@ catapult_test_suite(unit_tests unit
   test_release_element.cpp
   test_stepper.cpp
   test_strict_xml.cpp
+  test_study_schema.cpp
   test_tail_bumper.cpp
   test_units.cpp
   test_window_peak.cpp

@@ -525,6 +525,27 @@ TEST(Cli, SetAndCalibrateWriteFilesXmllintAccepts) {
     EXPECT_NE(r.output.find(binary.string() + ":1: error: not an XML file"), std::string::npos) << r.output;
 }
 
+// `catapult schema KIND` prints each file kind's XSD, well-formed and
+// validating the shipped files; an unknown kind is exit 2 naming the kinds.
+TEST(Cli, SchemaPrintsEachFileKindsXsdAndTheShippedFilesValidate) {
+    ASSERT_EQ(std::system("command -v xmllint > /dev/null"), 0) << "scripts/setup.sh installs xmllint (libxml2-utils)";
+    const std::string studies = std::string(CATAPULT_SOURCE_DIR) + "/data/studies/";
+    const std::vector<std::pair<std::string, std::string>> kinds{
+        {"model", kModel}, {"study", studies + "table2.xml"}, {"optimization", studies + "pitch_rate.xml"}};
+    for (const auto& [kind, file] : kinds) {
+        const fs::path xsd = scratch("catapult-" + kind + ".xsd");
+        const std::string cmd = std::string(CATAPULT_BINARY) + " schema " + kind + " > " + xsd.string();
+        ASSERT_EQ(std::system(cmd.c_str()), 0) << kind;
+        EXPECT_EQ(std::system(("xmllint --noout " + xsd.string()).c_str()), 0) << kind;
+        EXPECT_EQ(std::system(("xmllint --noout --schema " + xsd.string() + " " + file + " 2> /dev/null").c_str()), 0)
+            << kind << ": " << file;
+    }
+    const Result r = run("schema sweep");
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find("not in {model,study,optimization}"), std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find("<xs:schema"), std::string::npos) << r.output;
+}
+
 TEST(Cli, TyreOnItsRimAtHookupIsAnInputError) {
     const fs::path dir = scratch("on_rims");
     const Result r = run("run " + uncalibratedModel() + " --fidelity reduced --quiet --out " + dir.string() +
