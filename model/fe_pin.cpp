@@ -12,6 +12,8 @@
 
 #include <fmt/format.h>
 
+#include "subsystems/common/fnv_hash.h"
+
 namespace catapult {
 
 fe::FePinParams fePinParams(const ModelSpec& spec) {
@@ -107,14 +109,7 @@ std::string fePinKey(const fe::FePinParams& p) { return pinKey(p, true); }
 
 std::string fePinCalibrationKey(const fe::FePinParams& p) { return pinKey(p, false); }
 
-std::string pinCalibrationHash(const fe::FePinParams& p) {
-    std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64-bit offset basis
-    for (const unsigned char c : fePinCalibrationKey(p)) {
-        h ^= c;
-        h *= 1099511628211ull;  // FNV prime
-    }
-    return fmt::format("{:016x}", h);
-}
+std::string pinCalibrationHash(const fe::FePinParams& p) { return fnv1a64Hex(fePinCalibrationKey(p)); }
 
 PinPullCurve pullCurve(const fe::FePinParams& p, double rate) {
     if (!(rate > 0)) throw std::invalid_argument(fmt::format("pullCurve: rate {} m/s is not > 0", rate));

@@ -251,15 +251,27 @@ int sweepCommand(const std::string& file, const std::string& out, int jobs, bool
 // converged (to its tolerance or its acceptable one) and the verification
 // run ran, 1 otherwise, with Ipopt's status on stderr and in result.json.
 int optimizeCommand(const std::string& file, const std::string& out, int jobs, const std::string& fidelity,
-                    const std::string& verify, bool quiet) {
+                    const std::string& verify, bool resume, bool quiet) {
     const OptimizationStudy st = readOptimization(file);
     OptimizeOptions o;
     o.out = out.empty() ? "results/" + std::filesystem::path(file).stem().string() : out;
     o.jobs = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
     o.fidelity = fidelity;
     o.verify = verify;
+    o.resume = resume;
     o.progress = !quiet;
-    const OptimizeResult r = runOptimization(st, o);
+    // SIGINT and SIGTERM stop the launches running at their next step; the
+    // finished ones stay in history.csv and launches.json, --resume goes on.
+    installInterruptHandlers();
+    OptimizeResult r;
+    try {
+        r = runOptimization(st, o);
+    } catch (const Interrupted&) {
+        std::cerr << fmt::format("optimize {}: interrupted; the launches made are in {}/history.csv, and "
+                                 "catapult optimize {} --resume --out {} goes on from there\n",
+                                 file, o.out, file, o.out);
+        throw;
+    }
     const bool ok = r.nlp.success && r.verify_error.empty();
     if (!r.nlp.success)
         std::cerr << fmt::format("catapult: optimisation did not converge: Ipopt {} ({}): {}\n", r.nlp.status_name,
@@ -360,6 +372,7 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"full", "reduced"}));
     optimize->add_option("--verify", verify, "fidelity of the optimum's run in verify/: full, reduced or none (overrides the study's)")
         ->check(CLI::IsMember({"full", "reduced", "none"}));
+    optimize->add_flag("--resume", resume, "go on with the interrupted optimisation in --out (its launches.json)");
     optimize->add_flag("--quiet", quiet, "no progress on the terminal");
 
     try {
@@ -428,7 +441,7 @@ int main(int argc, char** argv) {
             doc.save(outfile.empty() ? model : outfile);
             return 0;
         }
-        if (optimize->parsed()) return optimizeCommand(study, out, jobs, fidelity, verify, quiet);
+        if (optimize->parsed()) return optimizeCommand(study, out, jobs, fidelity, verify, resume, quiet);
     } catch (const InputError& e) {
         std::cerr << e.what() << "\n";
         return 2;

@@ -2,11 +2,15 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <limits>
 #include <map>
+#include <set>
 #include <mutex>
 
 #include <fmt/format.h>
@@ -14,10 +18,13 @@
 
 #include "model/errors.h"
 #include "model/reader.h"
+#include "model/strict_xml.h"
 #include "model/units.h"
+#include "study/interrupt.h"
 #include "study/launch.h"
 #include "study/outputs.h"
 #include "study/run_metrics.h"
+#include "subsystems/common/fnv_hash.h"
 
 namespace catapult {
 namespace fs = std::filesystem;
@@ -27,6 +34,7 @@ namespace {
 struct Evaluation {
     bool ok = false;
     bool ran = false;                // the launch itself succeeded
+    int signal = 0;                  // the launch was stopped by this signal (not a result: never kept)
     std::string message;             // why it failed
     int line = 0;                    // the study line of a metric the run could not give
     double objective = 0;
@@ -65,8 +73,16 @@ public:
 
     Evaluation evaluate(const std::vector<double>& x) const {
         Evaluation e;
+        if ((e.signal = pendingInterrupt()) != 0) {
+            e.message = "not run: interrupted by " + signalName(e.signal);
+            return e;
+        }
         try {
             e.run = runLaunch(readModel(documentAt(x)));
+        } catch (const StoppedRun& err) {
+            e.signal = err.signal;  // 0: the launch went wrong, a result like any other
+            e.message = err.what();
+            return e;
         } catch (const std::exception& err) {
             e.message = err.what();
             return e;
@@ -113,6 +129,9 @@ public:
         e.ok = true;
         return e;
     }
+
+    /// The model every launch starts from (the study's overrides, accuracy and fidelity in it).
+    const ModelDocument& base() const { return base_; }
 
 private:
     const OptimizationStudy& study_;
@@ -162,21 +181,112 @@ private:
 // The run's summary as its run folder's summary.json has it.
 nlohmann::json summaryOf(const LaunchResult& r) { return nlohmann::json::parse(summaryJson(r)); }
 
+// An evaluation as launches.json holds it: every number exact (doubles
+// round-trip through JSON; a non-finite one is written as null and read as NaN).
+nlohmann::json evaluationJson(const std::string& purpose, const std::vector<double>& x, const Evaluation& e) {
+    return {{"purpose", purpose}, {"x", x},          {"ok", e.ok},           {"ran", e.ran},
+            {"message", e.message}, {"line", e.line}, {"objective", e.objective}, {"terms", e.terms},
+            {"weights", e.weights}, {"constraints", e.constraints}};
+}
+
+double jsonNumber(const nlohmann::json& v) {
+    return v.is_null() ? std::numeric_limits<double>::quiet_NaN() : v.get<double>();
+}
+
+std::vector<double> jsonNumbers(const nlohmann::json& v) {
+    std::vector<double> out;
+    for (const nlohmann::json& item : v) out.push_back(jsonNumber(item));
+    return out;
+}
+
+// The launches of an optimisation (launches.json beside history.csv): each
+// distinct x the solver asked for and what its launch gave, rewritten whole
+// (atomically) as launches end, under the fingerprint of the problem they
+// were made for. `catapult optimize --resume` serves the solver from it:
+// the solver, given the same values at the same points, takes the same path
+// (launches are repeatable bit for bit), so it retraces the interrupted
+// solve without a launch and goes on from where that stopped.
+class LaunchBook {
+public:
+    LaunchBook(std::string path, std::string fingerprint) : path_(std::move(path)), fingerprint_(std::move(fingerprint)) {}
+
+    // The entries of an earlier solve in the folder; InputError when they
+    // were made for another problem. None when there is no book.
+    std::vector<std::pair<std::vector<double>, Evaluation>> load() const {
+        std::vector<std::pair<std::vector<double>, Evaluation>> entries;
+        if (!fs::exists(path_)) return entries;
+        nlohmann::json j;
+        try {
+            std::ifstream in(path_);
+            j = nlohmann::json::parse(in);
+            if (j.at("fingerprint").get<std::string>() != fingerprint_)
+                throw InputError(path_, 0,
+                                 "these launches were made for another problem (the study, its model or the "
+                                 "fidelity changed since): run without --resume to start afresh");
+            for (const nlohmann::json& row : j.at("launches")) {
+                Evaluation e;
+                e.ok = row.at("ok").get<bool>();
+                e.ran = row.at("ran").get<bool>();
+                e.message = row.at("message").get<std::string>();
+                e.line = row.at("line").get<int>();
+                e.objective = jsonNumber(row.at("objective"));
+                e.terms = jsonNumbers(row.at("terms"));
+                e.weights = jsonNumbers(row.at("weights"));
+                e.constraints = jsonNumbers(row.at("constraints"));
+                entries.emplace_back(jsonNumbers(row.at("x")), std::move(e));
+            }
+        } catch (const nlohmann::json::exception& err) {
+            throw InputError(path_, 0, fmt::format("not a launch book of catapult optimize ({}): run without --resume "
+                                                   "to start afresh",
+                                                   err.what()));
+        }
+        return entries;
+    }
+
+    void keep(const std::vector<double>& x, const std::string& purpose, const Evaluation& e) {
+        rows_.push_back(evaluationJson(purpose, x, e));
+    }
+    void save() const {
+        // A launch a line.
+        std::string text = "{\"fingerprint\": " + nlohmann::json(fingerprint_).dump() + ",\n \"launches\": [";
+        for (std::size_t k = 0; k < rows_.size(); ++k) text += (k ? ",\n  " : "\n  ") + rows_[k].dump();
+        writeFileAtomic(path_, text + "\n ]}\n");
+    }
+
+private:
+    std::string path_, fingerprint_;
+    std::vector<nlohmann::json> rows_;
+};
+
 // The solver's evaluations served from launches, each distinct x launched
 // once (the solver asks again for points of its line search and its
 // stencils), and recorded in the history in the order the solver saw them.
+// With `resumed` entries (an interrupted solve's launches) the points they
+// hold are served from them, and recorded as if launched now. A launch
+// stopped by a signal is not kept: the evaluation stops the solve
+// (Interrupted, from the recorder, which solveNlp rethrows).
 class EvaluationCache {
 public:
-    EvaluationCache(const OptimizationStudy& study, const LaunchEvaluator& evaluator, History& history,
-                    const std::vector<double>& start, const Evaluation& first, bool progress)
-        : study_(study), evaluator_(evaluator), history_(history), show_(progress && isatty(fileno(stderr))) {
+    EvaluationCache(const OptimizationStudy& study, const LaunchEvaluator& evaluator, History& history, LaunchBook& book,
+                    const std::vector<double>& start, const Evaluation& first,
+                    const std::vector<std::pair<std::vector<double>, Evaluation>>& resumed, bool progress)
+        : study_(study), evaluator_(evaluator), history_(history), book_(book), show_(progress && isatty(fileno(stderr))) {
+        for (const auto& [x, e] : resumed) {
+            if (x == start) continue;
+            seen_.emplace(x, e);
+            earlier_.insert(x);
+        }
         seen_.emplace(start, first);
+        book_.keep(start, "start", first);
+        book_.save();
         // The solver's first call is at the start, already run: served from
         // `seen_`, not a launch, and not a row of the history.
     }
 
     // Launches: the start and every distinct point the solver asked for.
     int recorded() const { return recorded_; }
+    // Of those, the ones served from the interrupted solve's launches.
+    int resumed() const { return resumed_; }
 
     NlpEvaluator evaluator() {
         return [this](const std::vector<double>& x, NlpValues& out) { return evaluate(x, out); };
@@ -191,19 +301,26 @@ public:
 private:
     bool evaluate(const std::vector<double>& x, NlpValues& out) {
         Evaluation e;
+        bool known = false;
         {
             std::lock_guard<std::mutex> lock(mutex_);
             const auto it = seen_.find(x);
             if (it != seen_.end()) {
                 e = it->second;
-                ++served_[x];
+                known = true;
+                // An earlier solve's launch, asked for the first time now, is
+                // recorded as a launch; a second ask is a repeat, as usual.
+                if (!earlier_.count(x)) ++served_[x];
             }
         }
-        if (!e.ran && e.message.empty()) {
+        if (!known) {
             e = evaluator_.evaluate(x);
             e.run = {};
             std::lock_guard<std::mutex> lock(mutex_);
-            seen_.emplace(x, e);
+            if (e.signal)
+                stopped_[x] = e;
+            else
+                seen_.emplace(x, e);
         }
         if (!e.ok) return false;
         out.objective = e.objective;
@@ -217,30 +334,46 @@ private:
 
     void record(const NlpRecord& r) {
         Evaluation e;
+        bool earlier = false;
         {
             std::lock_guard<std::mutex> lock(mutex_);
+            const auto stopped = stopped_.find(r.x);
+            if (stopped != stopped_.end()) {
+                const Evaluation s = stopped->second;
+                stopped_.erase(stopped);
+                throw Interrupted(s.signal, s.message);
+            }
             const auto hit = served_.find(r.x);
             if (hit != served_.end() && hit->second > 0) {
                 --hit->second;
                 return;
             }
             e = seen_.at(r.x);
+            earlier = earlier_.erase(r.x) > 0;
             ++recorded_;
+            if (earlier) ++resumed_;
         }
         history_.add(recorded_, r.purpose, r.x, e);
+        book_.keep(r.x, r.purpose, e);
+        book_.save();
         if (show_)
-            std::fprintf(stderr, "\revaluation %d (%s): %s   ", recorded_, r.purpose.c_str(),
+            std::fprintf(stderr, "\revaluation %d (%s%s): %s   ", recorded_, r.purpose.c_str(),
+                         earlier ? ", from the interrupted solve" : "",
                          e.ok ? fmt::format("f = {:.6g}", e.objective).c_str() : "failed");
     }
 
     const OptimizationStudy& study_;
     const LaunchEvaluator& evaluator_;
     History& history_;
+    LaunchBook& book_;
     const bool show_;
     std::mutex mutex_;
-    std::map<std::vector<double>, Evaluation> seen_;  // evaluations by x (the solver's record has only f and g)
+    std::map<std::vector<double>, Evaluation> seen_;     // evaluations by x (the solver's record has only f and g)
     std::map<std::vector<double>, int> served_;
+    std::set<std::vector<double>> earlier_;              // points of seen_ from the interrupted solve, not yet asked
+    std::map<std::vector<double>, Evaluation> stopped_;  // launches a signal stopped, not yet recorded
     int recorded_ = 1;
+    int resumed_ = 0;
 };
 
 // The optimum run at the verify fidelity into out/verify (through
@@ -278,6 +411,11 @@ nlohmann::json verifyOptimum(const OptimizationStudy& study, const ModelDocument
             add(study.constraints[j].metric, predicted.ok ? std::optional<double>(predicted.constraints[j]) : std::nullopt);
         verify["metrics"] = compare;
         return verify;
+    } catch (const StoppedRun& err) {
+        fs::remove_all(partial);
+        if (err.signal) throw Interrupted(err.signal, err.what());  // not a verdict on the optimum
+        result.verify_error = err.what();
+        return {{"fidelity", fidelity}, {"error", result.verify_error}};
     } catch (const std::exception& err) {
         fs::remove_all(partial);
         result.verify_error = err.what();
@@ -323,12 +461,27 @@ nlohmann::json constraintsJson(const OptimizationStudy& study, const Evaluation&
 
 OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOptions& options) {
     const auto wall_start = std::chrono::steady_clock::now();
+    const auto wall_time = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
     const LaunchEvaluator evaluator(study, options.fidelity);
     const std::size_t n = study.variables.size();
 
+    // The problem the launches answer: the study file, and the model they
+    // start from (its overrides, accuracy and fidelity written in).
+    LaunchBook book((fs::path(options.out) / "launches.json").string(),
+                    fnv1a64Hex(readXmlFile(study.file, "optimisation study") + "\n" + evaluator.base().text()));
+    const std::vector<std::pair<std::vector<double>, Evaluation>> resumed =
+        options.resume ? book.load() : std::vector<std::pair<std::vector<double>, Evaluation>>{};
+
     std::vector<double> start(n);
     for (std::size_t i = 0; i < n; ++i) start[i] = study.variables[i].start;
-    const Evaluation first = evaluator.evaluate(start);
+    Evaluation first;
+    const auto earlier_start = std::find_if(resumed.begin(), resumed.end(), [&](const auto& r) { return r.first == start; });
+    if (earlier_start != resumed.end()) {
+        first = earlier_start->second;
+    } else {
+        first = evaluator.evaluate(start);
+        if (first.signal) throw Interrupted(first.signal, "the launch at the study's start: " + first.message);
+    }
     if (!first.ran) throw RunError("the launch at the study's start does not run: " + first.message);
     if (!first.ok)
         throw InputError(study.file, first.line, "the run at the start never reaches it: " + first.message);
@@ -337,9 +490,10 @@ OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOpt
     // A folder of an earlier optimisation is this one's now: its verify/
     // must not stand beside a result that did not make it.
     fs::remove_all(fs::path(options.out) / "verify");
+    fs::remove(fs::path(options.out) / "result.json");
     History history(study, (fs::path(options.out) / "history.csv").string());
     history.add(1, "start", start, first);
-    EvaluationCache cache(study, evaluator, history, start, first, options.progress);
+    EvaluationCache cache(study, evaluator, history, book, start, first, resumed, options.progress);
 
     std::vector<NlpVariable> variables;
     for (const DesignVariable& v : study.variables) variables.push_back({v.path, v.lower, v.upper, v.start, v.scale});
@@ -349,7 +503,29 @@ OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOpt
     NlpSettings settings = study.settings;
     settings.jobs = std::max(1, options.jobs);
     OptimizeResult out;
-    out.nlp = solveNlp(variables, constraints, cache.evaluator(), settings, cache.recorder());
+
+    nlohmann::json j;
+    j["study"] = study.file;
+    j["jobs"] = settings.jobs;
+    // Stopped by a signal: result.json says so, with the launches made
+    // (history.csv, launches.json) and how to go on.
+    const auto interrupted = [&](const Interrupted& stop, const std::string& during) {
+        cache.endProgress();
+        j["status"] = "interrupted";
+        j["status_message"] = fmt::format("{} during {}; catapult optimize {} --resume --out {} goes on from there",
+                                          stop.what(), during, study.file, options.out);
+        j["success"] = false;
+        j["evaluations"] = cache.recorded();
+        j["resumed_evaluations"] = cache.resumed();
+        j["wall_time_s"] = wall_time();
+        writeFileAtomic((fs::path(options.out) / "result.json").string(), j.dump(2) + "\n");
+    };
+    try {
+        out.nlp = solveNlp(variables, constraints, cache.evaluator(), settings, cache.recorder());
+    } catch (const Interrupted& stop) {
+        interrupted(stop, "the solve");
+        throw;
+    }
     cache.endProgress();
     out.nlp.evaluations = cache.recorded();
 
@@ -357,25 +533,33 @@ OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOpt
     // and at the verify fidelity.
     const std::vector<double>& x = out.nlp.x.empty() ? start : out.nlp.x;
     ModelDocument optimum = evaluator.documentAt(x);
+    j["variables"] = variablesJson(study, x);
+    j["iterations"] = out.nlp.iterations;
     const Evaluation predicted = evaluator.evaluate(x);
+    if (predicted.signal) {
+        const Interrupted stop(predicted.signal, predicted.message);
+        interrupted(stop, "the launch of the optimum");
+        throw stop;
+    }
     const std::string verify_fidelity = options.verify.empty() ? study.verify : options.verify;
-    const nlohmann::json verify = verify_fidelity == "none"
-                                      ? nlohmann::json(nullptr)
-                                      : verifyOptimum(study, optimum, predicted, verify_fidelity, options.out, out);
+    nlohmann::json verify;
+    try {
+        verify = verify_fidelity == "none" ? nlohmann::json(nullptr)
+                                           : verifyOptimum(study, optimum, predicted, verify_fidelity, options.out, out);
+    } catch (const Interrupted& stop) {
+        interrupted(stop, "the verification run of the optimum");
+        throw;
+    }
 
-    nlohmann::json j;
-    j["study"] = study.file;
     j["status"] = out.nlp.status_name;
     j["status_code"] = out.nlp.status;
     j["status_message"] = out.nlp.status_message;
     j["success"] = out.nlp.success;
-    j["variables"] = variablesJson(study, x);
     j["objective"] = predicted.ok ? nlohmann::json(predicted.objective) : nlohmann::json(nullptr);
     j["constraints"] = constraintsJson(study, predicted);
     j["evaluations"] = out.nlp.evaluations;
-    j["iterations"] = out.nlp.iterations;
-    j["jobs"] = settings.jobs;
-    j["wall_time_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    j["resumed_evaluations"] = cache.resumed();
+    j["wall_time_s"] = wall_time();
     j["prediction"] = predicted.ok ? nlohmann::json{{"fidelity", predicted.run.fidelity}, {"summary", summaryOf(predicted.run)}}
                                    : nlohmann::json{{"error", predicted.message}};
     j["verify"] = verify;

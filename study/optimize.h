@@ -18,7 +18,9 @@
 ///
 /// The folder (interfaces.md "An optimisation folder"): history.csv (every
 /// evaluation: purpose, variables, objective, metrics, message), rewritten
-/// atomically as evaluations end; result.json (Ipopt's status, the
+/// atomically as evaluations end; launches.json (the same launches with
+/// every number exact, under a fingerprint of the problem: what --resume
+/// serves the solver from); result.json (Ipopt's status, the
 /// variables, objective and constraints at the optimum, evaluations, wall
 /// time, the optimum's summary as predicted at the study's fidelity and as
 /// verified); optimum.xml (the base model with the study's overrides and
@@ -37,6 +39,10 @@ struct OptimizeOptions {
     std::string fidelity;       ///< overrides the study's ("" keeps it)
     std::string verify;         ///< overrides the study's verify ("" keeps it)
     bool progress = false;      ///< a line per evaluation on stderr
+    /// Go on with the interrupted optimisation in `out`: the points its
+    /// launches.json holds are served from it (InputError when it was made
+    /// for another problem; nothing there: a fresh start).
+    bool resume = false;
 };
 
 struct OptimizeResult {
@@ -45,8 +51,17 @@ struct OptimizeResult {
     std::string verify_error;   ///< why the verification run failed (empty: it did not)
 };
 
-/// Runs the study into options.out. Throws InputError (bad study) and
-/// RunError (the start does not run).
+/// Interrupted by SIGINT or SIGTERM (study/interrupt.h), the launches
+/// running stop at their next step and are not kept; result.json says
+/// "status": "interrupted" with the way to go on, history.csv and
+/// launches.json hold the launches that ended, and Interrupted is thrown.
+/// With options.resume the solver retraces the interrupted solve from
+/// launches.json (the same values at the same points take it along the same
+/// path: launches are repeatable bit for bit) and goes on from where it
+/// stopped, so a resumed optimisation ends where an uninterrupted one would.
+///
+/// Runs the study into options.out. Throws InputError (bad study),
+/// RunError (the start does not run) and Interrupted.
 OptimizeResult runOptimization(const OptimizationStudy& study, const OptimizeOptions& options);
 
 }  // namespace catapult

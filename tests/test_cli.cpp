@@ -421,6 +421,80 @@ TEST(Cli, SweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
     EXPECT_EQ(ok, 30);
 }
 
+// The program with these arguments sent SIGTERM once `file` has `lines`
+// lines (given up after 60 s): its exit status (−1 if it could not be started).
+int statusWhenSignalledAtLines(const std::string& args, const fs::path& file, int lines) {
+    const std::string cmd = std::string(CATAPULT_BINARY) + " " + args + " > /dev/null 2>&1 & pid=$!; n=0; " +
+                            "while [ \"$(cat '" + file.string() + "' 2> /dev/null | wc -l)\" -lt " + std::to_string(lines) +
+                            " ] && [ $n -lt 3000 ] && kill -0 $pid 2> /dev/null; do sleep 0.02; n=$((n + 1)); done; " +
+                            "kill -TERM $pid; wait $pid; echo $?";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return -1;
+    std::array<char, 256> buf{};
+    std::string out;
+    while (fgets(buf.data(), buf.size(), p)) out += buf.data();
+    pclose(p);
+    return out.empty() ? -1 : std::stoi(out);
+}
+
+// An optimisation signalled mid-solve keeps the launches that ended
+// (history.csv, launches.json), says "interrupted" in result.json with the
+// way to go on, and exits 143; --resume serves the solver those launches
+// and ends at the optimum an uninterrupted solve reaches, to the last bit.
+// A changed study is not resumed (exit 2, naming launches.json).
+TEST(Cli, OptimizeSignalledMidSolveKeepsItsLaunchesAndResumesToTheSameOptimum) {
+    const std::string study = scratch("resumable_optimization.xml").string();
+    const auto write = [&](const std::string& target) {
+        std::ofstream(study) << "<?xml version=\"1.0\"?>\n<optimization model=\"" << kModel
+                             << "\" fidelity=\"reduced\" verify=\"none\">\n"
+                             << "  <set path=\"simulation@t_end\" value=\"0.6 s\"/>\n"
+                             << "  <variable path=\"launch_bar@angle\" lower=\"30 deg\" upper=\"45 deg\" start=\"35 deg\" scale=\"2 deg\"/>\n"
+                             << "  <variable path=\"gear[nose]/oleo@orifice_area\" lower=\"1.5e-4 m^2\" upper=\"6e-4 m^2\" start=\"3e-4 m^2\" scale=\"1e-4 m^2\"/>\n"
+                             << "  <objective><target metric=\"max_nlg_force_N\" value=\"" << target
+                             << "\" tolerance=\"5 kN\"/></objective>\n</optimization>\n";
+    };
+    write("265 kN");
+    const fs::path whole = scratch("resumable_whole"), parted = scratch("resumable_parted");
+    Result r = run("optimize " + study + " --jobs 2 --quiet --out " + whole.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const nlohmann::json expected = nlohmann::json::parse(readFile((whole / "result.json").string()));
+    ASSERT_GT(expected["evaluations"].get<int>(), 20) << "a solve long enough to be interrupted";
+
+    EXPECT_EQ(statusWhenSignalledAtLines("optimize " + study + " --jobs 2 --quiet --out " + parted.string(),
+                                         parted / "history.csv", 11),
+              143);
+    const nlohmann::json stopped = nlohmann::json::parse(readFile((parted / "result.json").string()));
+    EXPECT_EQ(stopped["status"], "interrupted");
+    EXPECT_FALSE(stopped["success"].get<bool>());
+    EXPECT_NE(stopped["status_message"].get<std::string>().find("--resume --out " + parted.string()), std::string::npos)
+        << stopped.dump(1);
+    const int kept = stopped["evaluations"].get<int>();
+    EXPECT_GE(kept, 10);
+    EXPECT_LT(kept, expected["evaluations"].get<int>()) << "the signal came before the solve's end";
+    const nlohmann::json book = nlohmann::json::parse(readFile((parted / "launches.json").string()));
+    EXPECT_EQ(static_cast<int>(book["launches"].size()), kept) << "the start and every launch that ended, no other";
+    EXPECT_FALSE(fs::exists(parted / "optimum.xml"));
+    expectNoTemporaries(parted);
+
+    r = run("optimize " + study + " --jobs 2 --quiet --resume --out " + parted.string());
+    ASSERT_EQ(r.status, 0) << r.output;
+    const nlohmann::json resumed = nlohmann::json::parse(readFile((parted / "result.json").string()));
+    EXPECT_EQ(resumed["status"], expected["status"]);
+    EXPECT_EQ(resumed["variables"], expected["variables"]) << "the same optimum, to the last bit";
+    EXPECT_EQ(resumed["objective"], expected["objective"]);
+    EXPECT_EQ(resumed["evaluations"], expected["evaluations"]);
+    EXPECT_EQ(resumed["iterations"], expected["iterations"]);
+    EXPECT_EQ(resumed["resumed_evaluations"].get<int>(), kept - 1) << "every kept launch but the start served from the book";
+    EXPECT_EQ(readFile((parted / "optimum.xml").string()), readFile((whole / "optimum.xml").string()));
+
+    // Another target: the launches answer another problem.
+    write("270 kN");
+    r = run("optimize " + study + " --jobs 2 --quiet --resume --out " + parted.string());
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_NE(r.output.find((parted / "launches.json").string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("another problem"), std::string::npos) << r.output;
+}
+
 // A full-fidelity run is repeatable bit for bit: the same input twice, the
 // same rows to the last digit and the same summary but for its wall times
 // (the FE tyres and the pin on their threads, the mirror pairs integrated
