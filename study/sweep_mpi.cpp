@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 
 #include "model/errors.h"
+#include "study/interrupt.h"
 
 namespace catapult {
 namespace {
@@ -25,16 +26,29 @@ int envInt(const char* name) {
     return v ? std::atoi(v) : 0;
 }
 
-// A worker rank: ask, run, report, until told to stop.
-void work(const Study& study, const SweepOptions& o) {
+// A report's outcome: 1 ran, 0 failed, −signal stopped by that signal (the
+// case left unrecorded, as a threaded sweep leaves it).
+int runReported(const Study& study, std::size_t index, const SweepOptions& o) {
+    try {
+        return runSweepCase(study, index, o) ? 1 : 0;
+    } catch (const Interrupted& e) {
+        return -e.signal;
+    }
+}
+
+// A worker rank: ask, run, report, until told to stop. Returns the signal
+// that stopped its case, or 0.
+int work(const Study& study, const SweepOptions& o) {
     int report[2] = {-1, 0};
+    int signal = 0;
     for (;;) {
         MPI_Send(report, 2, MPI_INT, 0, kRequest, MPI_COMM_WORLD);
         int index = -1;
         MPI_Recv(&index, 1, MPI_INT, 0, kAnswer, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (index < 0) return;
+        if (index < 0) return signal;
         report[0] = index;
-        report[1] = runSweepCase(study, static_cast<std::size_t>(index), o) ? 1 : 0;
+        report[1] = runReported(study, static_cast<std::size_t>(index), o);
+        if (report[1] < 0) signal = -report[1];
     }
 }
 
@@ -69,8 +83,13 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
         if (rank == 0) std::cerr << e.what() << "\n";
         status = 2;
     }
+    // SIGINT and SIGTERM (mpirun forwards them to every rank) stop the cases
+    // running at their next step; rank 0 then hands out no more, and every
+    // rank ends once its case has stopped.
+    installInterruptHandlers();
     if (rank != 0) {
-        if (study) work(*study, options);
+        const int signal = study ? work(*study, options) : 0;
+        if (signal) return 128 + signal;  // no MPI_Finalize: see below
         MPI_Finalize();
         return status;
     }
@@ -95,8 +114,14 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
     const std::size_t n_cases = study ? study->cases.size() : 0;
     std::size_t next = 0;
     int done = result.kept;
+    int signal = 0;  // the signal that stopped a case, on any rank
     std::mutex mutex;
-    auto finished = [&](std::size_t index, bool ok) {  // under `mutex`
+    auto finished = [&](std::size_t index, int outcome) {  // under `mutex`
+        if (outcome < 0) {
+            signal = -outcome;
+            return;
+        }
+        const bool ok = outcome == 1;
         ++done;
         ++result.ran;
         if (!ok) ++result.failed;
@@ -105,7 +130,8 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
         if (!quiet) std::cerr << fmt::format("  [{}/{}] {}: {}\n", done, n_cases, study->cases[index].name, ok ? "ok" : "failed");
     };
     auto take = [&]() -> int {  // under `mutex`
-        return status == 0 && next < todo.size() ? static_cast<int>(todo[next++]) : -1;
+        if (signal == 0) signal = pendingInterrupt();
+        return status == 0 && signal == 0 && next < todo.size() ? static_cast<int>(todo[next++]) : -1;
     };
     std::thread local([&] {
         for (;;) {
@@ -115,9 +141,9 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
                 index = take();
             }
             if (index < 0) break;
-            const bool ok = runSweepCase(*study, static_cast<std::size_t>(index), options);
+            const int outcome = runReported(*study, static_cast<std::size_t>(index), options);
             std::lock_guard<std::mutex> lock(mutex);
-            finished(static_cast<std::size_t>(index), ok);
+            finished(static_cast<std::size_t>(index), outcome);
         }
     });
     // Answer every worker until each has been told to stop.
@@ -135,13 +161,24 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
         int answer;
         {
             std::lock_guard<std::mutex> lock(mutex);
-            if (report[0] >= 0) finished(static_cast<std::size_t>(report[0]), report[1] == 1);
+            if (report[0] >= 0) finished(static_cast<std::size_t>(report[0]), report[1]);
             answer = take();
         }
         MPI_Send(&answer, 1, MPI_INT, st.MPI_SOURCE, kAnswer, MPI_COMM_WORLD);
         if (answer < 0) ++stopped;
     }
     local.join();
+    if (signal != 0) {
+        // Not MPI_Finalize: signalled through mpirun, the ranks get SIGTERM
+        // while OpenMPI tears the job down (SIGCONT, SIGTERM a second later,
+        // SIGKILL a second after that: odls_base_sigkill_timeout), and the
+        // finalisation's fence would wait for that teardown until the kill.
+        // Every case is recorded or left for --resume by now.
+        std::cerr << fmt::format("sweep {}: interrupted by {}; the finished cases are in {}/summary.csv, and the same "
+                                 "command with --resume runs the rest\n",
+                                 study_file, signalName(signal), options.out);
+        return 128 + signal;
+    }
     MPI_Finalize();
     if (status != 0) return status;
     if (!quiet)

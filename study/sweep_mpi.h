@@ -12,7 +12,10 @@
 /// ran the case (a cluster's shared file system), summary.csv by rank 0 as
 /// each case ends. Messages: a request (tag 1: the case just finished or −1,
 /// and 1 if it ran, 0 if it failed) and an answer (tag 2: the next case or
-/// −1, stop).
+/// −1, stop). A case stopped by SIGINT or SIGTERM (which mpirun forwards to
+/// every rank) is reported as −signal and left unrecorded; rank 0 then
+/// answers every request with stop, and each rank exits 128 + signal once
+/// its case has stopped, the finished cases recorded for --resume.
 #include <string>
 
 #include "study/sweep.h"

@@ -242,6 +242,72 @@ TEST(Cli, MpiSweepWritesWhatTheThreadedOneDoes) {
     EXPECT_EQ(a, b);
     for (const char* c : {"bar35", "bar45", "eps028"}) EXPECT_TRUE(fs::exists(mpi / "cases" / c / "summary.json")) << c;
 }
+
+// A sweep over MPI ranks signalled mid-run keeps its finished cases, leaves
+// no half-written case, says so and resumes: signalled as a batch system
+// signals a job (every rank: exit 143) and as a user signals mpirun (which
+// passes SIGTERM on to the ranks a second later and kills them a second
+// after that: the ranks end within that second, exit status mpirun's own).
+TEST(Cli, MpiSweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
+    const std::string study = scratch("mpi_many_cases.xml").string();
+    {
+        std::ofstream f(study);
+        f << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<study model=\"" << kModel << "\" fidelity=\"reduced\">\n";
+        for (int i = 0; i < 30; ++i)
+            f << "  <case name=\"c" << i << "\"><set path=\"launch_bar@angle\" value=\"" << 30 + 0.5 * i
+              << " deg\"/></case>\n";
+        f << "</study>\n";
+    }
+    const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
+    const std::string launcher = std::string(CATAPULT_TEST_MPIEXEC) + " -np 2 --oversubscribe" + root + " ";
+    const auto rows = [](const fs::path& csv) {
+        std::istringstream in(readFile(csv.string()));
+        std::string line;
+        int n = -1, ok = 0;
+        while (std::getline(in, line)) n += line.empty() ? 0 : 1, ok += line.find(",ok,") != std::string::npos;
+        return std::make_pair(n, ok);
+    };
+    // `kill` names what is signalled once summary.csv holds three cases;
+    // the output and the exit status come back, the latter on the last line.
+    const auto signalled = [&](const fs::path& out, const std::string& kill) {
+        const std::string cmd = "timeout 120 " + launcher + CATAPULT_BINARY + " sweep " + study + " --quiet --out " +
+                                out.string() + " > " + out.string() + ".log 2>&1 & pid=$!; n=0; while [ \"$(cat '" +
+                                (out / "summary.csv").string() + "' 2> /dev/null | wc -l)\" -lt 4 ] && [ $n -lt 3000 ]; do " +
+                                "sleep 0.02; n=$((n + 1)); done; " + kill + "; wait $pid; echo $?";
+        FILE* p = popen(cmd.c_str(), "r");
+        std::string status;
+        std::array<char, 256> buf{};
+        while (p && fgets(buf.data(), buf.size(), p)) status += buf.data();
+        if (p) pclose(p);
+        return std::make_pair(status.empty() ? -1 : std::stoi(status), readFile(out.string() + ".log"));
+    };
+    for (const bool through_mpirun : {false, true}) {
+        const fs::path out = scratch(through_mpirun ? "mpi_signalled_mpirun" : "mpi_signalled_ranks");
+        const auto [status, output] = signalled(
+            out, through_mpirun ? std::string("kill -TERM $pid")
+                                : "pkill -TERM -f '^" + std::string(CATAPULT_BINARY) + " sweep " + study + "'");
+        if (through_mpirun)
+            EXPECT_NE(status, 0) << output;
+        else
+            EXPECT_EQ(status, 143) << output;
+        EXPECT_NE(output.find("interrupted by SIGTERM; the finished cases are in " + out.string() + "/summary.csv"),
+                  std::string::npos)
+            << output;
+        int recorded = 0;
+        for (const auto& e : fs::directory_iterator(out / "cases")) {
+            EXPECT_EQ(e.path().filename().string().find(".partial"), std::string::npos) << e.path();
+            EXPECT_TRUE(fs::exists(e.path() / "summary.json")) << e.path() << ": a recorded case is a finished one";
+            ++recorded;
+        }
+        EXPECT_GE(recorded, 3);
+        EXPECT_LT(recorded, 30) << "the signal came before the sweep's end";
+        EXPECT_EQ(rows(out / "summary.csv").first, recorded);
+        const std::string cmd = "timeout 120 " + launcher + CATAPULT_BINARY + " sweep " + study + " --quiet --resume --out " +
+                                out.string() + " > /dev/null 2>&1";
+        EXPECT_EQ(std::system(cmd.c_str()), 0);
+        EXPECT_EQ(rows(out / "summary.csv"), std::make_pair(30, 30));
+    }
+}
 #endif
 
 TEST(Cli, MissingGearIsRejected) {
