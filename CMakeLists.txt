@@ -24,6 +24,12 @@ else()
   set(CMAKE_CXX_FLAGS_RELEASE "-O2" CACHE STRING "Release flags" FORCE)
 endif()
 
+# Nor in the other optimised build types (RelWithDebInfo, as the sanitizer
+# build uses, MinSizeRel): tests/test_simbody_abi.cpp fails where it is.
+foreach(config RELWITHDEBINFO MINSIZEREL)
+  string(REPLACE "-DNDEBUG" "" CMAKE_CXX_FLAGS_${config} "${CMAKE_CXX_FLAGS_${config}}")
+endforeach()
+
 option(CATAPULT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CATAPULT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CATAPULT_WITH_MPI "catapult sweep over MPI ranks (OpenMPI)" ON)
@@ -52,6 +58,15 @@ if(CATAPULT_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
   add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
+# AddressSanitizer and UndefinedBehaviorSanitizer on every file we compile
+# (scripts/test.sh --sanitize builds build-sanitize/ with it and runs the
+# unit and verification tests; the libraries from Debian stay as they are).
+option(CATAPULT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(CATAPULT_SANITIZE AND NOT CATAPULT_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
 endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)

@@ -28,6 +28,7 @@ catapult_test_suite(unit_tests unit
   test_oleo_strut.cpp
   test_reader.cpp
   test_release_element.cpp
+  test_simbody_abi.cpp
   test_stepper.cpp
   test_strict_xml.cpp
   test_study_schema.cpp
