@@ -214,11 +214,24 @@ public:
         at_.deck = child(root, "deck");
         m.deck = read<DeckSpec>(at_.deck);
         readSimulation(child(root, "simulation"), m.simulation);
+        shiftToCg(m);
         checkConsistency(m);
         return m;
     }
 
 private:
+    // The CG aircraft@cg_x ahead of the reference point the body positions
+    // are given from: every one of them, and the bow's distance, from the CG.
+    static void shiftToCg(ModelSpec& m) {
+        const double d = m.aircraft.cg_x;
+        if (d == 0) return;
+        for (GearSpec& g : m.gears) g.x -= d;
+        m.aircraft.engine.x -= d;
+        m.aircraft.tail_bumper.x -= d;
+        m.aircraft.aero.ref_x = -d;
+        m.deck.bow_x -= d;
+    }
+
     template <class T>
     T read(const XMLElement* e) const {
         T t = schema::binding<T>().defaults;

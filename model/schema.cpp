@@ -365,6 +365,9 @@ const Binding<AircraftSpec>& binding<AircraftSpec>() {
             .real("Iyy", &A::Iyy, "kg*m^2", gt(0), kAnyHigh, "pitch inertia about the CG")
             .real("Izz", &A::Izz, "kg*m^2", gt(0), kAnyHigh, "yaw inertia about the CG")
             .real("Ixz", &A::Ixz, "kg*m^2", kAnyLow, kAnyHigh, "product of inertia about the CG")
+            .real("cg_x", &A::cg_x, "m", ge(-2), le(2),
+                  "CG along body x (forward) from the reference point the body positions are given from (gears, "
+                  "thrust point, tail bumper, aerodynamic moment centre, bow distance); 0: they are from the CG")
             .children({"aero", "engine", "tail_bumper"})
             .build();
     return b;

@@ -19,6 +19,13 @@ namespace catapult {
 struct AircraftSpec {
     double mass = 20000;              ///< total, gear and wheels included, kg
     double Ixx = 1.40e5, Iyy = 1.70e5, Izz = 2.95e5, Ixz = 0;  ///< about the CG, kg·m²
+    /// The CG's position along body x (forward) from the reference point the
+    /// model's body positions are given from (gears, thrust point, tail
+    /// bumper, the aerodynamic coefficients' moment centre, the bow's
+    /// distance), m. readModel moves every one of them to be from the CG;
+    /// the inertias stay as given (a shift d adds m·d² to Iyy: 50 kg·m² for
+    /// 5 cm at 20 t, 0.03 % of it).
+    double cg_x = 0;
     AeroParams aero;
     EngineParams engine;
     TailBumperParams tail_bumper;     ///< present only if the model has <tail_bumper>

@@ -3,7 +3,7 @@
 # model reading, assembly, the run, the outputs): 5 runs, min and median wall
 # time, then the run's own figures from summary.json and the rates derived
 # from them. Extra arguments go to `catapult run`. Then a sweep (Table 2),
-# the ready optimisation (pitch_rate.xml), the FE kernels'
+# the ready optimisation (pitch_rate.xml), the ready Monte Carlo study (release_scatter.xml), the FE kernels'
 # Google Benchmarks (ns per element per evaluation), and with
 # CATAPULT_BENCH_FULL=1 one full-fidelity launch with its FE/Simbody split
 # (CATAPULT_BENCH_FULL_T_END=T: only up to T seconds).
@@ -166,6 +166,28 @@ print(f"  Ipopt {r['status']}: {r['evaluations']} launches, {r['iterations']} it
 print(f"  optimum: {x}")
 for c in r["constraints"]:
     print(f"  {c['metric']} = {c.get('value', float('nan')):.6g} {c['unit']} (upper {c['upper']}, active {c.get('active')})")
+PY
+
+# The ready Monte Carlo study (data/studies/release_scatter.xml, 200 samples,
+# reduced) on two threads: the wall time (the target: at most 2 minutes on two
+# cores) and a case's own run time.
+echo
+echo "Monte Carlo data/studies/release_scatter.xml (reduced, 2 jobs):"
+rm -rf "$tmp/mc_run"
+t0=$(date +%s.%N)
+build/catapult sweep data/studies/release_scatter.xml --jobs 2 --quiet --out "$tmp/mc_run" >/dev/null 2>&1 || true
+t1=$(date +%s.%N)
+"$CATAPULT_PYTHON" - "$tmp/mc_run" "$t0" "$t1" <<'PY'
+import csv, json, os, sys
+out = sys.argv[1]
+wall = float(sys.argv[3]) - float(sys.argv[2])
+rows = list(csv.DictReader(open(os.path.join(out, "summary.csv"))))
+st = json.load(open(os.path.join(out, "statistics.json")))
+case = sum(float(r["wall_time_s"]) for r in rows if r["wall_time_s"]) / max(1, len(rows))
+print(f"  {len(rows)} cases ({st['failed']} failed) in {wall:.1f} s wall, {case:.3f} s per case (its own wall time)")
+for l in st["limits"]:
+    lo, hi = l["wilson95"] or (float("nan"), float("nan"))
+    print(f"  {l['metric']}: exceeded in {l['exceedances']} of {l['cases']}, 95 % interval [{lo:.3g}, {hi:.3g}]")
 PY
 
 # The FE kernels on every SIMD target this processor runs (CATAPULT_SIMD

@@ -29,6 +29,16 @@ of the plots and listed in summary.md with their message. Into SWEEP_DIR/plots/:
   - summary.md: the failed cases, a table of the override values and summary
     keys (a row per case), then per group a table of its key results.
 
+A Monte Carlo sweep (its folder holds statistics.json, written by catapult
+sweep) gets, instead of the overlays and groups, into SWEEP_DIR/plots/:
+
+  - mc_histograms.png: a histogram per limited summary key (then the
+    contract's peak loads, pitch dip and sink off the bow), the limits as red
+    lines and the exceedance probability with its 95 % interval in the title;
+  - mc_scatter.png: each of those keys against each varied path, a point per
+    case, Spearman's rank correlation in each panel's title;
+  - summary.md as for any sweep.
+
 Exit status: 0 done, 2 the folder holds neither (or its data cannot be read).
 """
 import csv
@@ -408,9 +418,10 @@ def check_case_name(name, where):
         raise InputError(f"{where}: case name '{name}' is not a folder name under cases/")
 
 
-def read_sweep_csv(path, cases_dir):
-    """Reads summary.csv (RFC 4180) and each ok case's folder. Returns (cases,
-    override paths, summary keys), both lists in the header's order."""
+def read_sweep_csv(path, cases_dir, with_series=True):
+    """Reads summary.csv (RFC 4180) and each ok case's folder (its time series
+    only with_series). Returns (cases, override paths, summary keys), both
+    lists in the header's order."""
     try:
         with open(path, newline="", encoding="utf-8") as f:
             reader = csv.reader(f)
@@ -459,7 +470,9 @@ def read_sweep_csv(path, cases_dir):
         if os.path.isfile(os.path.join(d, "summary.json")):
             summary.update(read_summary(os.path.join(d, "summary.json")))
         ts = None
-        if os.path.isfile(os.path.join(d, "timeseries.csv")):
+        if not with_series:
+            pass
+        elif os.path.isfile(os.path.join(d, "timeseries.csv")):
             ts = read_timeseries(os.path.join(d, "timeseries.csv"))
         else:
             print(f"plot: warning: {where}: case '{name}' is ok but {d} has no timeseries.csv; "
@@ -735,10 +748,114 @@ def write_summary_md(run_dir, cases, paths=(), keys=None, groups=(), group_files
     return path
 
 
+# The keys a Monte Carlo study's figures show besides its limits' keys.
+MC_KEYS = ["max_nlg_force_N", "max_mlg_force_N", "release_load_N", "min_pitch_deg_first_1s",
+           "sink_off_bow_m", "end_speed_mps"]
+
+
+def mc_number(text):
+    """An override as summary.csv writes it ('20123.4 kg'): its number, or None."""
+    m = _NUMBER.fullmatch(text or "")
+    return float(m.group(1)) if m else None
+
+
+def mc_unit(text):
+    m = _NUMBER.fullmatch(text or "")
+    return "".join(m.group(2).split()) if m else ""
+
+
+def plot_monte_carlo(run_dir, cases, statistics):
+    """The histograms and scatter plots of a Monte Carlo sweep."""
+    out_dir = os.path.join(run_dir, "plots")
+    ok = [c for c in cases if c.status == "ok"]
+    limits = statistics.get("limits", [])
+    keys = []
+    for k in [l["metric"] for l in limits] + MC_KEYS:
+        if k not in keys and any(isinstance(c.summary.get(k), (int, float)) for c in ok):
+            keys.append(k)
+    keys = keys[:6]
+    varied = [v["path"] for v in statistics.get("varied", [])]
+    written = []
+    if not keys or not ok:
+        return written
+    columns = min(3, len(keys))
+    rows = (len(keys) + columns - 1) // columns
+    fig, axes = plt.subplots(rows, columns, squeeze=False, figsize=(4.2 * columns, 3.4 * rows))
+    for i, k in enumerate(keys):
+        ax = axes[i // columns][i % columns]
+        values = [c.summary[k] for c in ok if isinstance(c.summary.get(k), (int, float))]
+        ax.hist(values, bins=max(5, min(40, int(math.sqrt(len(values))) + 1)), color="#4878a8", alpha=0.85)
+        title = k
+        for l in limits:
+            if l["metric"] != k:
+                continue
+            for bound in ("lower", "upper"):
+                if l.get(bound) is not None:
+                    ax.axvline(l[bound], color="red", linewidth=1.5)
+            if l.get("probability") is not None:
+                lo, hi = l["wilson95"]
+                title += f"\nP(exceed) = {l['probability']:.3g} [{lo:.3g}, {hi:.3g}]"
+        ax.set_title(title, fontsize=9)
+        ax.set_ylabel("cases")
+        ax.grid(True, alpha=0.3)
+    for j in range(len(keys), rows * columns):
+        axes[j // columns][j % columns].axis("off")
+    fig.suptitle(f"Monte Carlo: {len(ok)} cases", fontsize=11)
+    fig.tight_layout()
+    path = os.path.join(out_dir, "mc_histograms.png")
+    save(fig, path)
+    written.append(path)
+
+    if varied:
+        fig, axes = plt.subplots(len(keys), len(varied), squeeze=False,
+                                 figsize=(3.4 * len(varied), 2.8 * len(keys)))
+        rho = statistics.get("spearman", {})
+        for i, k in enumerate(keys):
+            for j, p in enumerate(varied):
+                ax = axes[i][j]
+                pairs = [(mc_number(c.overrides.get(p)), c.summary.get(k)) for c in ok]
+                pairs = [(x, y) for x, y in pairs if x is not None and isinstance(y, (int, float))]
+                ax.scatter([x for x, _ in pairs], [y for _, y in pairs], s=8, color="#4878a8")
+                r = rho.get(p, {}).get(k)
+                ax.set_title(f"rho = {r:+.2f}" if isinstance(r, (int, float)) else "rho: -", fontsize=8)
+                unit = next((mc_unit(c.overrides.get(p)) for c in ok if c.overrides.get(p)), "")
+                if i == len(keys) - 1:
+                    ax.set_xlabel(f"{p} [{unit}]" if unit else p, fontsize=8)
+                if j == 0:
+                    ax.set_ylabel(k, fontsize=8)
+                for l in limits:
+                    if l["metric"] == k:
+                        for bound in ("lower", "upper"):
+                            if l.get(bound) is not None:
+                                ax.axhline(l[bound], color="red", linewidth=1)
+                ax.tick_params(labelsize=7)
+                ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        path = os.path.join(out_dir, "mc_scatter.png")
+        save(fig, path)
+        written.append(path)
+    return written
+
+
 def render_sweep(run_dir):
     """Reads a sweep folder and writes its plots and summary.md; returns the paths."""
     csv_path = os.path.join(run_dir, "summary.csv")
     cases_dir = os.path.join(run_dir, "cases")
+    statistics_path = os.path.join(run_dir, "statistics.json")
+    if os.path.isfile(statistics_path) and os.path.isfile(csv_path):
+        try:
+            with open(statistics_path, encoding="utf-8") as f:
+                statistics = json.load(f)
+        except (OSError, ValueError) as e:
+            raise InputError(f"{statistics_path}: cannot read: {e}")
+        # The time series of hundreds of cases are not read: the figures
+        # are of their summaries.
+        cases, paths, keys = read_sweep_csv(csv_path, cases_dir, with_series=False)
+        os.makedirs(os.path.join(run_dir, "plots"), exist_ok=True)
+        written = plot_monte_carlo(run_dir, cases, statistics)
+        written.append(write_summary_md(run_dir, cases, paths, keys, (), {}, override_names(paths),
+                                        "summary.csv (a Monte Carlo study: statistics.md has its statistics)"))
+        return written
     if os.path.isfile(csv_path):
         cases, paths, keys = read_sweep_csv(csv_path, cases_dir)
         source = "summary.csv"

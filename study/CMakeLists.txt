@@ -3,6 +3,7 @@ add_library(study STATIC
   cosim/fe_pin_link.cpp
   cosim/fe_tyre_set.cpp
   cosim/worker_pool.cpp
+  distributions.cpp
   background_rows.cpp
   energy_books.cpp
   fd_nlp.cpp
@@ -11,11 +12,13 @@ add_library(study STATIC
   launch_events.cpp
   launch_setup.cpp
   launch_summary.cpp
+  monte_carlo.cpp
   optimization_file.cpp
   optimize.cpp
   outputs.cpp
   recorder.cpp
   run_metrics.cpp
+  statistics.cpp
   stepper.cpp
   study_file.cpp
   study_schema.cpp

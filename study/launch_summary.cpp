@@ -33,6 +33,41 @@ void addPeaks(Summary& S, const Peaks& peaks, bool tail_bumper) {
     S["max_mlg_tyre_deflection_ratio"] = peaks.mlg_deflection_ratio;
 }
 
+// The sink off the bow: how far the CG falls below its height at lift-off
+// (the last tyre leaving the deck, at or past the bow) within the
+// kSinkWindow after it, when that lowest point is, and the airspeed at
+// lift-off. Heights and airspeed at lift-off are interpolated between rows.
+// Null without a lift-off, or when the run ends before the window does
+// (the lowest point might come later).
+constexpr double kSinkWindow = 3.0;
+
+void addSink(Summary& S, const TimeSeries& ser, const EventLog& log) {
+    S["sink_off_bow_m"] = std::nullopt;
+    S["sink_off_bow_time_s"] = std::nullopt;
+    S["bow_airspeed_mps"] = std::nullopt;
+    if (!log.liftoff) return;
+    const double t0 = *log.liftoff;
+    const auto t = ser.column("t_s");
+    const auto h = ser.column("h_m");
+    const auto v = ser.column("airspeed_mps");
+    const auto at = [&](const std::vector<double>& y, double time) {
+        const auto hi = std::lower_bound(t.begin(), t.end(), time);
+        if (hi == t.begin()) return y.front();
+        if (hi == t.end()) return y.back();
+        const std::size_t k = static_cast<std::size_t>(hi - t.begin());
+        const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
+        return y[k - 1] + w * (y[k] - y[k - 1]);
+    };
+    S["bow_airspeed_mps"] = at(v, t0);
+    if (t.back() < t0 + kSinkWindow - 1e-9) return;
+    const double h0 = at(h, t0);
+    double lowest = h0, when = t0;
+    for (std::size_t i = 0; i < t.size(); ++i)
+        if (t[i] > t0 && t[i] <= t0 + kSinkWindow + 1e-9 && h[i] < lowest) lowest = h[i], when = t[i];
+    S["sink_off_bow_m"] = h0 - lowest;
+    S["sink_off_bow_time_s"] = when;
+}
+
 // The attitude's keys and the series' first and last rows.
 void addSeries(Summary& S, const TimeSeries& ser, const EventLog& log) {
     const auto t = ser.column("t_s");
@@ -50,6 +85,7 @@ void addSeries(Summary& S, const TimeSeries& ser, const EventLog& log) {
             if (t[i] >= *log.stroke_end) mx = std::max(mx, q[i]);
         if (std::isfinite(mx)) S["max_pitch_rate_dps_after_stroke_end"] = mx;
     }
+    addSink(S, ser, log);
     S["hookup_holdback_force_N"] = ser.rows.front()[ser.index("holdback_force_N")];
     S["hookup_nlg_stroke_m"] = ser.rows.front()[ser.index("nlg_stroke_m")];
     S["climb_speed_end_mps"] = ser.rows.back()[ser.index("vz_mps")];

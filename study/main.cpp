@@ -25,6 +25,7 @@
 #include "model/reader.h"
 #include "model/units.h"
 #include "study/launch.h"
+#include "study/monte_carlo.h"
 #include "study/optimization_file.h"
 #include "study/optimize.h"
 #include "model/schema_xsd.h"
@@ -241,9 +242,10 @@ int sweepCommand(const std::string& file, const std::string& out, int jobs, bool
                                  file, o.out, file, o.out);
         throw;
     }
+    if (st.monte_carlo) writeMonteCarloStatistics(st, o.out);
     if (!quiet)
-        std::cout << fmt::format("sweep {}: {} cases ran, {} kept from before, {} failed; {}/summary.csv\n", file, r.ran,
-                                 r.kept, r.failed, o.out);
+        std::cout << fmt::format("sweep {}: {} cases ran, {} kept from before, {} failed; {}/summary.csv{}\n", file, r.ran,
+                                 r.kept, r.failed, o.out, st.monte_carlo ? ", statistics.md" : "");
     return r.failed > 0 ? 1 : 0;
 }
 

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <map>
 #include <numeric>
+#include <optional>
+#include <stdexcept>
 #include <random>
 #include <set>
 
@@ -16,6 +18,10 @@
 
 #include "model/errors.h"
 #include "model/reader.h"
+#include "model/schema.h"
+#include "model/units.h"
+#include "study/distributions.h"
+#include "study/optimization_file.h"
 #include "study/study_schema.h"
 #include "study/xml_input.h"
 
@@ -27,6 +33,13 @@ using tinyxml2::XMLElement;
 struct Override {
     std::string path, value;
     int line = 0;
+};
+
+struct Draft {
+    std::string name;
+    std::vector<Override> overrides;
+    int line;
+    std::vector<double> sample;  // a Monte Carlo case's draws, SI
 };
 
 struct Axis {
@@ -111,6 +124,213 @@ public:
         return a;
     }
 
+    // A number in the path's unit (a bare number in its display unit for
+    // angles, as the model reads it), SI.
+    double pathValue(const XMLElement* e, const char* attribute, const schema::Attribute& a, const std::string& path) const {
+        const std::string text = required(e, attribute, "a value in the path's unit");
+        try {
+            return units::toSI(text, a.dimension, a.bareUnit());
+        } catch (const units::ValueError& err) {
+            fail(e, fmt::format("<vary> '{}' attribute '{}': {} (in {} or another unit of its kind)", path, attribute,
+                                err.what(), a.unit.empty() ? "a plain number" : a.unit));
+        }
+    }
+
+    // A Monte Carlo study's draws (drafts mc_001, ...) and its limits.
+    MonteCarlo monteCarlo(const XMLElement* mc, const ModelDocument& doc, std::vector<Draft>& drafts) const {
+        const schema::Element& table = study_schema::studyElement("monte_carlo");
+        allow(mc, table);
+        MonteCarlo m;
+        m.samples = integer(mc, table, "samples", "a study of no samples runs nothing");
+        m.seed = mc->Attribute("seed") ? static_cast<unsigned>(integer(mc, table, "seed")) : 1u;
+        m.sampling = mc->Attribute("sampling") ? trimmed(mc->Attribute("sampling")) : std::string("latin_hypercube");
+        if (m.sampling != "latin_hypercube" && m.sampling != "random")
+            fail(mc, fmt::format("<monte_carlo> attribute 'sampling': '{}' is not latin_hypercube or random", m.sampling));
+
+        std::vector<Distribution> laws;
+        std::set<std::string> seen;
+        for (const XMLElement* v = mc->FirstChildElement("vary"); v; v = v->NextSiblingElement("vary")) {
+            allow(v, study_schema::studyElement("vary"));
+            MonteCarloVary vary;
+            vary.line = v->GetLineNum();
+            vary.path = required(v, "path", "a model path, e.g. aircraft@mass");
+            if (!seen.insert(vary.path).second) fail(v, fmt::format("<vary> '{}' is varied twice", vary.path));
+            const schema::Attribute* a = nullptr;
+            try {
+                a = &doc.attribute(vary.path);
+            } catch (const InputError& err) {
+                fail(v, fmt::format("<vary> '{}': {}", vary.path, err.detail));
+            }
+            if (a->kind != schema::Kind::Real)
+                fail(v, fmt::format("<vary> '{}' is not a number (a Monte Carlo study varies real-valued attributes only)",
+                                    vary.path));
+            vary.unit = a->unit;
+            vary.distribution = required(v, "distribution", "normal, lognormal, uniform or triangular");
+            const auto only = [&](std::initializer_list<const char*> allowed) {
+                for (const char* name : {"mean", "sigma", "lower", "upper", "mode"}) {
+                    bool ok = false;
+                    for (const char* x : allowed) ok = ok || std::string(x) == name;
+                    if (!ok && v->Attribute(name))
+                        fail(v, fmt::format("<vary> '{}': a {} distribution takes no '{}' (it takes {})", vary.path,
+                                            vary.distribution, name, allowedList(allowed)));
+                }
+            };
+            const auto show = [&](const char* name, double si) {
+                vary.parameters += (vary.parameters.empty() ? "" : ", ") + std::string(name) + " " + units::format(si, a->unit);
+            };
+            const auto meanValue = [&]() -> double {
+                if (v->Attribute("mean")) return pathValue(v, "mean", *a, vary.path);
+                try {
+                    return schema::readReal(*a, doc.get(vary.path));
+                } catch (const std::exception& err) {
+                    fail(v, fmt::format("<vary> '{}': no mean given and the model's value cannot be read: {}", vary.path,
+                                        err.what()));
+                }
+            };
+            // sigma in the path's unit, or "3 %" of the mean.
+            const auto sigmaValue = [&](double mean) -> double {
+                const std::string text = required(v, "sigma", "the standard deviation, in the path's unit or as '3 %' of the mean");
+                double sigma = 0;
+                if (!text.empty() && text.back() == '%') {
+                    const std::string number = trimmed(text.substr(0, text.size() - 1));
+                    std::size_t used = 0;
+                    double pct = 0;
+                    try {
+                        pct = std::stod(number, &used);
+                    } catch (const std::exception&) {
+                        used = 0;
+                    }
+                    if (used == 0 || used != number.size() || !std::isfinite(pct))
+                        fail(v, fmt::format("<vary> '{}' attribute 'sigma': '{}' is not a percentage", vary.path, text));
+                    sigma = std::abs(mean) * pct / 100;
+                    vary.parameters += (vary.parameters.empty() ? "" : ", ") + std::string("sigma ") + text;
+                } else {
+                    sigma = pathValue(v, "sigma", *a, vary.path);
+                    show("sigma", sigma);
+                }
+                if (!(sigma > 0)) fail(v, fmt::format("<vary> '{}' attribute 'sigma': {} is not > 0", vary.path, text));
+                return sigma;
+            };
+            std::optional<Distribution> law;
+            try {
+                if (vary.distribution == "normal") {
+                    only({"mean", "sigma"});
+                    const double mean = meanValue();
+                    show("mean", mean);
+                    law = Distribution::normal(mean, sigmaValue(mean));
+                } else if (vary.distribution == "lognormal") {
+                    only({"mean", "sigma"});
+                    const double mean = meanValue();
+                    show("mean", mean);
+                    if (!(mean > 0)) fail(v, fmt::format("<vary> '{}': a lognormal distribution needs a mean > 0", vary.path));
+                    const double sigma = sigmaValue(mean);
+                    const double s2 = std::log1p(sigma * sigma / (mean * mean));
+                    law = Distribution::lognormal(mean / std::sqrt(1 + sigma * sigma / (mean * mean)), std::sqrt(s2));
+                } else if (vary.distribution == "uniform") {
+                    only({"lower", "upper"});
+                    const double lo = pathValue(v, "lower", *a, vary.path), hi = pathValue(v, "upper", *a, vary.path);
+                    show("lower", lo);
+                    show("upper", hi);
+                    law = Distribution::uniform(lo, hi);
+                } else if (vary.distribution == "triangular") {
+                    only({"lower", "mode", "upper"});
+                    const double lo = pathValue(v, "lower", *a, vary.path), mode = pathValue(v, "mode", *a, vary.path),
+                                 hi = pathValue(v, "upper", *a, vary.path);
+                    show("lower", lo);
+                    show("mode", mode);
+                    show("upper", hi);
+                    law = Distribution::triangular(lo, mode, hi);
+                } else {
+                    fail(v, fmt::format("<vary> '{}' attribute 'distribution': '{}' is not normal, lognormal, uniform or "
+                                        "triangular",
+                                        vary.path, vary.distribution));
+                }
+                const double lo = v->Attribute("min") ? pathValue(v, "min", *a, vary.path) : -std::numeric_limits<double>::infinity();
+                const double hi = v->Attribute("max") ? pathValue(v, "max", *a, vary.path) : std::numeric_limits<double>::infinity();
+                if (v->Attribute("min")) show("min", lo);
+                if (v->Attribute("max")) show("max", hi);
+                if (v->Attribute("min") || v->Attribute("max")) law = law->truncated(lo, hi);
+            } catch (const std::invalid_argument& err) {
+                fail(v, fmt::format("<vary> '{}': {}", vary.path, err.what()));
+            }
+            laws.push_back(*law);
+            m.vary.push_back(std::move(vary));
+        }
+        if (m.vary.empty()) fail(mc, "<monte_carlo> has no <vary> (the paths whose scatter it studies)");
+
+        for (const XMLElement* l = mc->FirstChildElement("limit"); l; l = l->NextSiblingElement("limit")) {
+            allow(l, study_schema::studyElement("limit"));
+            MonteCarloLimit limit;
+            limit.line = l->GetLineNum();
+            limit.metric = required(l, "metric", "a numeric summary key, e.g. max_nlg_force_N");
+            const auto& keys = optimizableSummaryKeys();
+            if (std::find(keys.begin(), keys.end(), limit.metric) == keys.end())
+                fail(l, fmt::format("<limit> metric '{}' is not a numeric summary key of the run{}", limit.metric,
+                                    schema::suggest(limit.metric, keys)));
+            limit.unit = metricUnit(limit.metric);
+            const units::Unit u = units::parseUnit(limit.unit);
+            const auto bound = [&](const char* attribute) {
+                try {
+                    return units::toSI(required(l, attribute, "a bound in the key's unit"), u.dimension, limit.unit) / u.scale;
+                } catch (const units::ValueError& err) {
+                    fail(l, fmt::format("<limit> attribute '{}': {} (in {})", attribute, err.what(),
+                                        limit.unit.empty() ? "a plain number" : limit.unit));
+                }
+            };
+            if (!l->Attribute("lower") && !l->Attribute("upper"))
+                fail(l, fmt::format("<limit> on {} needs lower, upper or both", limit.metric));
+            if (l->Attribute("lower")) limit.lower = bound("lower");
+            if (l->Attribute("upper")) limit.upper = bound("upper");
+            if (!(limit.lower < limit.upper))
+                fail(l, fmt::format("<limit> on {}: lower is not below upper", limit.metric));
+            if (l->Attribute("reason")) limit.reason = trimmed(l->Attribute("reason"));
+            m.limits.push_back(std::move(limit));
+        }
+
+        // The uniform numbers, then the draws, variable by variable.
+        std::mt19937_64 rng(m.seed);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        const auto open01 = [&] {
+            double u = 0;
+            while (!(u > 0)) u = unit(rng);
+            return u;
+        };
+        const std::size_t n = static_cast<std::size_t>(m.samples);
+        const int width = std::max(3, static_cast<int>(std::to_string(n).size()));
+        std::vector<std::vector<double>> draws(m.vary.size(), std::vector<double>(n));
+        for (std::size_t i = 0; i < m.vary.size(); ++i) {
+            std::vector<std::size_t> strata(n);
+            std::iota(strata.begin(), strata.end(), 0);
+            if (m.sampling == "latin_hypercube") std::shuffle(strata.begin(), strata.end(), rng);
+            for (std::size_t k = 0; k < n; ++k) {
+                const double u = m.sampling == "latin_hypercube" ? (static_cast<double>(strata[k]) + open01()) / static_cast<double>(n)
+                                                                 : open01();
+                draws[i][k] = laws[i].quantile(std::min(u, std::nextafter(1.0, 0.0)));
+            }
+            std::vector<double> x = draws[i];
+            double mean = 0, ss = 0;
+            for (double d : x) mean += d / static_cast<double>(n);
+            for (double d : x) ss += (d - mean) * (d - mean);
+            m.vary[i].mean = mean;
+            m.vary[i].sd = n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : 0.0;
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            Draft d{fmt::format("mc_{:0{}d}", k + 1, width), {}, mc->GetLineNum(), {}};
+            for (std::size_t i = 0; i < m.vary.size(); ++i) {
+                d.overrides.push_back({m.vary[i].path, units::format(draws[i][k], m.vary[i].unit, 12), m.vary[i].line});
+                d.sample.push_back(draws[i][k]);
+            }
+            drafts.push_back(std::move(d));
+        }
+        return m;
+    }
+
+    static std::string allowedList(std::initializer_list<const char*> names) {
+        std::string out;
+        for (const char* n : names) out += (out.empty() ? "" : ", ") + std::string(n);
+        return out;
+    }
+
     Study read() {
         tinyxml2::XMLDocument doc;
         const std::string text = readStrictXmlFile(file_, "study file");
@@ -135,20 +355,32 @@ public:
             common.push_back(set(e));
 
         const int kinds = (root->FirstChildElement("case") ? 1 : 0) + (root->FirstChildElement("grid") ? 1 : 0) +
-                          (root->FirstChildElement("latin_hypercube") ? 1 : 0);
+                          (root->FirstChildElement("latin_hypercube") ? 1 : 0) +
+                          (root->FirstChildElement("monte_carlo") ? 1 : 0);
         if (kinds != 1)
-            fail(root, "<study> needs exactly one of: <case> elements (a list), one <grid>, one <latin_hypercube>");
+            fail(root, "<study> needs exactly one of: <case> elements (a list), one <grid>, one <latin_hypercube>, "
+                       "one <monte_carlo>");
 
-        struct Draft {
-            std::string name;
-            std::vector<Override> overrides;
-            int line;
-        };
+        // The base model, read now: a Monte Carlo study's draws need its
+        // paths' units and values.
+        ModelDocument base_doc = [&] {
+            try {
+                return ModelDocument::load(s.model);
+            } catch (const InputError& e) {
+                throw InputError(file_, root->GetLineNum(), fmt::format("the study's model {}: {}", s.model, e.detail));
+            }
+        }();
+        try {
+            readModel(base_doc);
+        } catch (const InputError& e) {
+            throw InputError(file_, root->GetLineNum(), fmt::format("the study's model: {}", e.what()));
+        }
+
         std::vector<Draft> drafts;
         if (root->FirstChildElement("case")) {
             for (const XMLElement* c = root->FirstChildElement("case"); c; c = c->NextSiblingElement("case")) {
                 allow(c, study_schema::studyElement("case"));
-                Draft d{required(c, "name", "the case's name, its folder under cases/"), {}, c->GetLineNum()};
+                Draft d{required(c, "name", "the case's name, its folder under cases/"), {}, c->GetLineNum(), {}};
                 for (const XMLElement* e = c->FirstChildElement("set"); e; e = e->NextSiblingElement("set"))
                     d.overrides.push_back(set(e));
                 drafts.push_back(std::move(d));
@@ -163,7 +395,7 @@ public:
             std::size_t total = 1;
             for (const Axis& a : axes) total *= a.values.size();
             for (std::size_t k = 0; k < total; ++k) {
-                Draft d{fmt::format("grid_{:03d}", k + 1), {}, g->GetLineNum()};
+                Draft d{fmt::format("grid_{:03d}", k + 1), {}, g->GetLineNum(), {}};
                 std::size_t rest = k;
                 std::vector<Override> o(axes.size());
                 for (std::size_t i = axes.size(); i-- > 0;) {
@@ -174,6 +406,17 @@ public:
                 d.overrides = o;
                 drafts.push_back(std::move(d));
             }
+        } else if (const XMLElement* mc = root->FirstChildElement("monte_carlo")) {
+            if (mc->NextSiblingElement("monte_carlo")) fail(mc->NextSiblingElement("monte_carlo"), "a study has one <monte_carlo>");
+            ModelDocument doc = base_doc;  // the mean's default: the model's value with the common overrides
+            for (const Override& o : common) {
+                try {
+                    applyOverrides(doc, {o.path + "=" + o.value});
+                } catch (const InputError& e) {
+                    throw InputError(file_, o.line, e.detail);
+                }
+            }
+            s.monte_carlo = monteCarlo(mc, doc, drafts);
         } else {
             const XMLElement* h = root->FirstChildElement("latin_hypercube");
             if (h->NextSiblingElement("latin_hypercube")) fail(h->NextSiblingElement("latin_hypercube"), "a study has one <latin_hypercube>");
@@ -198,7 +441,7 @@ public:
                 }
             }
             for (int k = 0; k < samples; ++k) {
-                Draft d{fmt::format("lhs_{:03d}", k + 1), {}, h->GetLineNum()};
+                Draft d{fmt::format("lhs_{:03d}", k + 1), {}, h->GetLineNum(), {}};
                 for (std::size_t i = 0; i < axes.size(); ++i) d.overrides.push_back({axes[i].path, values[i][k], axes[i].line});
                 drafts.push_back(std::move(d));
             }
@@ -218,21 +461,9 @@ public:
         }
 
         // Every case's model, checked now: nothing runs on a bad study.
-        ModelDocument base_doc = [&] {
-            try {
-                return ModelDocument::load(s.model);
-            } catch (const InputError& e) {
-                throw InputError(file_, root->GetLineNum(), fmt::format("the study's model {}: {}", s.model, e.detail));
-            }
-        }();
-        try {
-            readModel(base_doc);
-        } catch (const InputError& e) {
-            throw InputError(file_, root->GetLineNum(), fmt::format("the study's model: {}", e.what()));
-        }
         for (const Draft& d : drafts) {
             ModelDocument doc = base_doc;
-            StudyCase c{d.name, {}, d.line};
+            StudyCase c{d.name, {}, d.line, d.sample};
             std::vector<Override> all = common;
             all.insert(all.end(), d.overrides.begin(), d.overrides.end());
             for (const Override& o : all) {
@@ -240,7 +471,11 @@ public:
                 try {
                     applyOverrides(doc, {assignment});
                 } catch (const InputError& e) {
-                    throw InputError(file_, o.line, fmt::format("case '{}': {}", d.name, e.detail));
+                    throw InputError(file_, o.line,
+                                     fmt::format("case '{}': {}{}", d.name, e.detail,
+                                                 d.sample.empty() ? ""
+                                                                  : " (a draw outside the path's range: truncate the "
+                                                                    "distribution with min and max inside it)"));
                 }
                 c.overrides.push_back(assignment);
                 if (std::find(s.paths.begin(), s.paths.end(), o.path) == s.paths.end()) s.paths.push_back(o.path);
@@ -249,7 +484,11 @@ public:
             try {
                 readModel(doc);
             } catch (const InputError& e) {
-                throw InputError(file_, d.line, fmt::format("case '{}': the model with its overrides: {}", d.name, e.detail));
+                throw InputError(file_, d.line,
+                                 fmt::format("case '{}': the model with its overrides: {}{}", d.name, e.detail,
+                                             d.sample.empty() ? ""
+                                                              : " (draws the model does not take: truncate the "
+                                                                "distributions with min and max)"));
             }
             s.cases.push_back(std::move(c));
         }

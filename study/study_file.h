@@ -11,9 +11,14 @@
 ///       <axis path="launch_bar@angle" values="35 deg; 40 deg; 45 deg"/>
 ///       <axis path="holdback/release_element@fracture_strain" from="0.28" to="0.32" points="3"/>
 ///     </grid>
-///     <latin_hypercube samples="8" seed="1">                a Latin hypercube (seeded)
+///     <latin_hypercube samples="8" seed="1">                a Latin hypercube (seeded), or
 ///       <axis path="aircraft@mass" from="18 t" to="22 t"/>
 ///     </latin_hypercube>
+///     <monte_carlo samples="200" seed="1" sampling="latin_hypercube">   a Monte Carlo study
+///       <vary path="aircraft@mass" distribution="normal" sigma="2 %"/>
+///       <vary path="deck@wind_over_deck" distribution="uniform" lower="-2 m/s" upper="2 m/s"/>
+///       <limit metric="max_nlg_force_N" upper="360 kN" reason="..."/>
+///     </monte_carlo>
 ///   </study>
 ///
 /// `model` is relative to the study file. `fidelity` (optional) overrides
@@ -25,12 +30,26 @@
 /// …, in the order of the axes (the last fastest), Latin hypercube cases
 /// lhs_001, ….
 ///
+/// A Monte Carlo study's cases mc_001, … draw each <vary>'s value from its
+/// distribution (study/distributions.h), in the path's own unit: normal
+/// (mean, sigma), lognormal (mean, sigma of the value itself: the log's
+/// σ² = ln(1 + sigma²/mean²)), uniform (lower, upper), triangular (lower,
+/// mode, upper); mean defaults to the model's value and sigma may be given
+/// as a percentage of the mean ("3 %"); min and max truncate. The uniform
+/// numbers behind the draws are a Latin hypercube (sampling="latin_hypercube",
+/// the default: each path's N strata one sample each, paired at random) or
+/// plain random ones (sampling="random"), from a generator seeded with
+/// `seed`; the same seed gives the same cases. Limits are on summary keys
+/// (study/monte_carlo.h writes the statistics).
+///
 /// readStudy checks everything before any case runs: the file's structure
 /// and attributes, an empty case list or a grid of no points, duplicate case
 /// names, and each case's model (every override applied and the model read,
 /// so an unknown path, a value of the wrong unit or out of range, or a model
 /// the overrides make inconsistent): an InputError naming the study file,
 /// the line and the case (exit status 2).
+#include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,6 +59,36 @@ struct StudyCase {
     std::string name;
     std::vector<std::string> overrides;  ///< PATH=VALUE, the study's common ones first
     int line = 0;                        ///< where the case is defined in the study file
+    std::vector<double> sample;          ///< a Monte Carlo case's varied values, SI, in <vary> order
+};
+
+/// One varied path of a Monte Carlo study.
+struct MonteCarloVary {
+    std::string path;
+    std::string unit;          ///< the path's display unit
+    std::string distribution;  ///< normal, lognormal, uniform or triangular
+    std::string parameters;    ///< as written, e.g. "mean 20000 kg, sigma 2 %"
+    double mean = 0, sd = 0;   ///< of the distribution as sampled (truncation included, from its samples), SI
+    int line = 0;
+};
+
+/// A limit on a summary key: a case exceeds it when the key is below
+/// `lower` or above `upper` (in the key's unit).
+struct MonteCarloLimit {
+    std::string metric;
+    std::string unit;          ///< the key's unit, by its suffix
+    double lower = -std::numeric_limits<double>::infinity();
+    double upper = std::numeric_limits<double>::infinity();
+    std::string reason;        ///< why this limit (shown with its result)
+    int line = 0;
+};
+
+struct MonteCarlo {
+    int samples = 0;
+    unsigned seed = 1;
+    std::string sampling;      ///< latin_hypercube or random
+    std::vector<MonteCarloVary> vary;
+    std::vector<MonteCarloLimit> limits;
 };
 
 struct Study {
@@ -48,6 +97,7 @@ struct Study {
     std::string fidelity;    ///< "full", "reduced" or empty (the model's)
     std::vector<std::string> paths;  ///< every path a case overrides, in order of first appearance
     std::vector<StudyCase> cases;
+    std::optional<MonteCarlo> monte_carlo;  ///< a Monte Carlo study's sampling and limits
 };
 
 /// Reads and checks a study file. Throws InputError (file, line, case).

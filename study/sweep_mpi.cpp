@@ -15,6 +15,7 @@
 
 #include "model/errors.h"
 #include "study/interrupt.h"
+#include "study/monte_carlo.h"
 
 namespace catapult {
 namespace {
@@ -181,6 +182,7 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
     }
     MPI_Finalize();
     if (status != 0) return status;
+    if (study->monte_carlo) writeMonteCarloStatistics(*study, options.out);
     if (!quiet)
         std::cout << fmt::format("sweep {} on {} ranks: {} cases ran, {} kept from before, {} failed; {}/summary.csv\n",
                                  study_file, size, result.ran, result.kept, result.failed, options.out);

@@ -34,6 +34,10 @@ struct AeroParams {
     double Cmde = -0.4;          ///< per rad
     double Cmq = -2.0;           ///< per rad (q̂ = q·c/2V)
     double elevator = 0.0;       ///< preset elevator δe, rad (negative: trailing edge up, nose up)
+    /// Body x of the point the coefficients' moments are about, from the CG,
+    /// m (the reference point when the CG is shifted: aircraft@cg_x); the
+    /// loads act there, their moment about the CG includes the lever.
+    double ref_x = 0.0;
 };
 
 struct EngineParams {

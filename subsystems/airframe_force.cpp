@@ -18,7 +18,10 @@ AirframeForce::Applied AirframeForce::evaluate(const State& s) const {
     const Rotation& R_GB = fuselage_.getBodyRotation(s);
     const Vec3 v_G = fuselage_.getBodyOriginVelocity(s);  // body origin = CG
     const Vec3 w_G = fuselage_.getBodyAngularVelocity(s);
-    const Vec3 v_air_G = v_G + Vec3(wind_, 0, 0);  // headwind: air moves along −X
+    // The air's velocity at the aerodynamic reference point (the CG unless
+    // the CG is shifted from it).
+    const Vec3 r_ref_G = R_GB * Vec3(aero_.params().ref_x, 0, 0);
+    const Vec3 v_air_G = v_G + w_G % r_ref_G + Vec3(wind_, 0, 0);  // headwind: air moves along −X
     const Vec3 v_B = ~R_GB * v_air_G;
     const Vec3 w_B = ~R_GB * w_G;
     const double q_nose_up = -w_B[1];  // body y is port: nose up is −ω_y
@@ -26,9 +29,11 @@ AirframeForce::Applied AirframeForce::evaluate(const State& s) const {
     a.r.thrust = engineThrust(engine_, a.r.aero.airspeed);
     a.r.aero_force_G = R_GB * Vec3(a.r.aero.X, a.r.aero.Y, a.r.aero.Z);
     a.r.thrust_force_G = R_GB * Vec3(a.r.thrust.Fx, 0, a.r.thrust.Fz);
-    // Nose-up moments are negative about body y.
-    a.torque_G = R_GB * Vec3(a.r.aero.L, -(a.r.aero.M + a.r.thrust.M), a.r.aero.N);
-    const Vec3 aero_torque_G = R_GB * Vec3(a.r.aero.L, -a.r.aero.M, a.r.aero.N);
+    // Nose-up moments are negative about body y; the aerodynamic force at
+    // the reference point r = (ref_x, 0, 0) adds r × F about the CG.
+    const Vec3 lever_B = Vec3(aero_.params().ref_x, 0, 0) % Vec3(a.r.aero.X, a.r.aero.Y, a.r.aero.Z);
+    const Vec3 aero_torque_G = R_GB * (Vec3(a.r.aero.L, -a.r.aero.M, a.r.aero.N) + lever_B);
+    a.torque_G = aero_torque_G + R_GB * Vec3(0, -a.r.thrust.M, 0);
     const Vec3 thrust_torque_G = R_GB * Vec3(0, -a.r.thrust.M, 0);
     a.P_aero = dot(a.r.aero_force_G, v_G) + dot(aero_torque_G, w_G);
     a.P_thrust = dot(a.r.thrust_force_G, v_G) + dot(thrust_torque_G, w_G);

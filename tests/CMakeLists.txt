@@ -21,10 +21,12 @@ catapult_test_suite(unit_tests unit
   test_aerodynamics.cpp
   test_analytic_tyre.cpp
   test_atomic_file.cpp
+  test_cg_shift.cpp
   test_cosim.cpp
   test_editor.cpp
   test_fd_nlp.cpp
   test_linear_motor.cpp
+  test_monte_carlo.cpp
   test_oleo_strut.cpp
   test_reader.cpp
   test_release_element.cpp

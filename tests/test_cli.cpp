@@ -561,6 +561,65 @@ TEST(Cli, OptimizeSignalledMidSolveKeepsItsLaunchesAndResumesToTheSameOptimum) {
     EXPECT_NE(r.output.find("another problem"), std::string::npos) << r.output;
 }
 
+// A Monte Carlo sweep: its statistics the same on one thread and on two,
+// its exceedances those of its summary.csv, its probability k/n with the
+// Wilson interval, and statistics.md written beside them.
+TEST(Cli, MonteCarloSweepIsIndependentOfJobsAndItsStatisticsAreItsCases) {
+    const std::string study = scratch("monte_carlo.xml").string();
+    std::ofstream(study) << "<?xml version=\"1.0\"?>\n<study model=\"" << kModel << "\" fidelity=\"reduced\">\n"
+                         << "  <set path=\"simulation@t_end\" value=\"0.6 s\"/>\n"
+                         << "  <monte_carlo samples=\"8\" seed=\"11\">\n"
+                         << "    <vary path=\"holdback/release_element@ultimate\" distribution=\"normal\" sigma=\"3 %\"/>\n"
+                         << "    <vary path=\"aircraft@mass\" distribution=\"normal\" sigma=\"2 %\"/>\n"
+                         << "    <limit metric=\"release_load_N\" upper=\"190 kN\" reason=\"a test's\"/>\n"
+                         << "  </monte_carlo>\n</study>\n";
+    const fs::path one = scratch("monte_carlo_one"), two = scratch("monte_carlo_two");
+    ASSERT_EQ(run("sweep " + study + " --quiet --jobs 1 --out " + one.string()).status, 0);
+    ASSERT_EQ(run("sweep " + study + " --quiet --jobs 2 --out " + two.string()).status, 0);
+    nlohmann::json a = nlohmann::json::parse(readFile((one / "statistics.json").string()));
+    const nlohmann::json b = nlohmann::json::parse(readFile((two / "statistics.json").string()));
+    EXPECT_EQ(a, b);
+    EXPECT_TRUE(fs::exists(one / "statistics.md"));
+    EXPECT_EQ(a["ran"], 8);
+    EXPECT_EQ(a["failed"], 0);
+    EXPECT_TRUE(a["keys"].contains("release_load_N"));
+    EXPECT_FALSE(a["keys"].contains("wall_time_s"));
+    // The exceedances, counted from summary.csv's column.
+    std::istringstream csv(readFile((one / "summary.csv").string()));
+    std::string line;
+    std::getline(csv, line);
+    std::vector<std::string> header;
+    {
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) header.push_back(cell);
+    }
+    const auto column = std::find(header.begin(), header.end(), "release_load_N") - header.begin();
+    ASSERT_LT(static_cast<std::size_t>(column), header.size());
+    int over = 0, rows = 0;
+    while (std::getline(csv, line)) {
+        std::vector<std::string> cells;
+        std::stringstream ss(line);
+        std::string cell;
+        while (std::getline(ss, cell, ',')) cells.push_back(cell);
+        over += std::stod(cells.at(static_cast<std::size_t>(column))) > 190e3;
+        ++rows;
+    }
+    EXPECT_EQ(rows, 8);
+    const nlohmann::json& limit = a["limits"][0];
+    EXPECT_EQ(limit["exceedances"], over);
+    EXPECT_DOUBLE_EQ(limit["probability"].get<double>(), over / 8.0);
+    const double z = 1.959963984540054, p = over / 8.0, z2 = z * z;
+    const double centre = (p + z2 / 16) / (1 + z2 / 8), half = z * std::sqrt(p * (1 - p) / 8 + z2 / 256) / (1 + z2 / 8);
+    EXPECT_NEAR(limit["wilson95"][0].get<double>(), over == 0 ? 0.0 : centre - half, 1e-12);
+    EXPECT_NEAR(limit["wilson95"][1].get<double>(), over == 8 ? 1.0 : centre + half, 1e-12);
+    // The element's fracture load is its strength times its neck (σ·A): a
+    // rank correlation of 1 with the strength, of none with the mass.
+    EXPECT_NEAR(a["spearman"]["holdback/release_element@ultimate"]["release_element_fracture_load_N"].get<double>(), 1.0,
+                1e-12);
+    EXPECT_LT(std::abs(a["spearman"]["aircraft@mass"]["release_element_fracture_load_N"].get<double>()), 0.9);
+}
+
 // A full-fidelity run is repeatable bit for bit: the same input twice, the
 // same rows to the last digit and the same summary but for its wall times
 // (the FE tyres and the pin on their threads, the mirror pairs integrated

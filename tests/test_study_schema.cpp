@@ -205,7 +205,31 @@ TEST(StudySchema, EveryAttributeOfTheStudyTablesIsRead) {
                                "  </latin_hypercube>\n</study>\n");
     };
     const std::string lhs = hypercube("11");
-    expectEveryTableAttributeUsed(study_schema::studyTables(), {listed, grid, lhs});
+    const std::string mc = scratchFile(
+        "every.mc.xml", head + ">\n  <monte_carlo samples=\"6\" seed=\"5\" sampling=\"random\">\n"
+                               "    <vary path=\"aircraft@mass\" distribution=\"normal\" mean=\"21 t\" sigma=\"300 kg\" "
+                               "min=\"20.5 t\" max=\"21.5 t\"/>\n"
+                               "    <vary path=\"launch_bar@angle\" distribution=\"triangular\" lower=\"38 deg\" "
+                               "mode=\"40 deg\" upper=\"44 deg\"/>\n"
+                               "    <limit metric=\"max_nlg_force_N\" lower=\"1 kN\" upper=\"360 kN\" reason=\"a reason\"/>\n"
+                               "  </monte_carlo>\n</study>\n");
+    expectEveryTableAttributeUsed(study_schema::studyTables(), {listed, grid, lhs, mc});
+    const Study m = readStudy(mc);
+    ASSERT_TRUE(m.monte_carlo);
+    EXPECT_EQ(m.monte_carlo->seed, 5u);
+    EXPECT_EQ(m.monte_carlo->sampling, "random");
+    ASSERT_EQ(m.cases.size(), 6u);
+    for (const StudyCase& c : m.cases) {
+        EXPECT_GE(c.sample[0], 20500);  // the truncation
+        EXPECT_LE(c.sample[0], 21500);
+        EXPECT_GE(c.sample[1], 38 * M_PI / 180 - 1e-12);
+        EXPECT_LE(c.sample[1], 44 * M_PI / 180 + 1e-12);
+    }
+    EXPECT_EQ(m.monte_carlo->vary[0].parameters, "mean 21000 kg, sigma 300 kg, min 20500 kg, max 21500 kg");
+    EXPECT_EQ(m.monte_carlo->vary[1].parameters, "lower 38 deg, mode 40 deg, upper 44 deg");
+    EXPECT_DOUBLE_EQ(m.monte_carlo->limits[0].lower, 1e3);
+    EXPECT_DOUBLE_EQ(m.monte_carlo->limits[0].upper, 360e3);
+    EXPECT_EQ(m.monte_carlo->limits[0].reason, "a reason");
 
     const Study s = readStudy(listed);
     EXPECT_EQ(s.fidelity, "reduced");
