@@ -3,7 +3,8 @@
 # model reading, assembly, the run, the outputs): 5 runs, min and median wall
 # time, then the run's own figures from summary.json and the rates derived
 # from them. Extra arguments go to `catapult run`. Then a sweep (Table 2),
-# the ready optimisation (pitch_rate.xml), the ready Monte Carlo study (release_scatter.xml), the FE kernels'
+# the ready optimisation (pitch_rate.xml), the ready Monte Carlo study
+# (release_scatter.xml) and launch envelope (launch_bulletin.xml), the FE kernels'
 # Google Benchmarks (ns per element per evaluation), and with
 # CATAPULT_BENCH_FULL=1 one full-fidelity launch with its FE/Simbody split
 # (CATAPULT_BENCH_FULL_T_END=T: only up to T seconds).
@@ -188,6 +189,23 @@ print(f"  {len(rows)} cases ({st['failed']} failed) in {wall:.1f} s wall, {case:
 for l in st["limits"]:
     lo, hi = l["wilson95"] or (float("nan"), float("nan"))
     print(f"  {l['metric']}: exceeded in {l['exceedances']} of {l['cases']}, 95 % interval [{lo:.3g}, {hi:.3g}]")
+PY
+
+# The ready launch envelope (data/studies/launch_bulletin.xml, 9 x 4 points,
+# reduced) on two threads, without its full-fidelity corner check: the wall
+# time (the target: at most 5 minutes on two cores) and the launches.
+echo
+echo "launch envelope data/studies/launch_bulletin.xml (reduced, 2 jobs, no corner check):"
+rm -rf "$tmp/env_run"
+t0=$(date +%s.%N)
+build/catapult sweep data/studies/launch_bulletin.xml --jobs 2 --verify none --quiet --out "$tmp/env_run" >/dev/null 2>&1 || true
+t1=$(date +%s.%N)
+"$CATAPULT_PYTHON" - "$tmp/env_run/envelope.json" "$t0" "$t1" <<'PY'
+import json, sys
+e = json.load(open(sys.argv[1]))
+wall = float(sys.argv[3]) - float(sys.argv[2])
+low = [p["lowest"] for p in e["points"] if p["lowest"] is not None]
+print(f"  {len(e['points'])} points, {e['launches']} launches in {wall:.1f} s wall; lowest settings {min(low):.2f} to {max(low):.2f} {e['unit']}")
 PY
 
 # The FE kernels on every SIMD target this processor runs (CATAPULT_SIMD

@@ -39,6 +39,13 @@ sweep) gets, instead of the overlays and groups, into SWEEP_DIR/plots/:
     case, Spearman's rank correlation in each panel's title;
   - summary.md as for any sweep.
 
+A launch envelope's folder (envelope.csv and envelope.json, written by
+catapult sweep of an <envelope> study) gets plots/envelope.png: the lowest and
+the highest setting against the first axis (gross weight), a line per value of
+the second (wind over deck), the settings outside them shaded as infeasible,
+and the points where the motor's power or voltage limit set the end speed
+marked.
+
 Exit status: 0 done, 2 the folder holds neither (or its data cannot be read).
 """
 import csv
@@ -837,8 +844,59 @@ def plot_monte_carlo(run_dir, cases, statistics):
     return written
 
 
+def plot_envelope(run_dir):
+    """plots/envelope.png of an envelope folder; returns the paths written."""
+    path = os.path.join(run_dir, "envelope.json")
+    try:
+        with open(path, encoding="utf-8") as f:
+            env = json.load(f)
+    except (OSError, ValueError) as e:
+        raise InputError(f"{path}: cannot read: {e}")
+    axis0, axis1 = env["axes"]
+    unit = env["unit"]
+    lines = {}
+    for p in env["points"]:
+        lines.setdefault(p[axis1], []).append(p)
+    out_dir = os.path.join(run_dir, "plots")
+    os.makedirs(out_dir, exist_ok=True)
+    fig, ax = plt.subplots(figsize=(9, 6))
+    colours = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    top = env["to"]
+    for c, (value, points) in enumerate(lines.items()):
+        points = sorted(points, key=lambda p: value_key(p[axis0]))
+        x = [mc_number(p[axis0]) for p in points]
+        unit0 = mc_unit(points[0][axis0])
+        low = [p["lowest"] for p in points]
+        high = [p["highest"] if p["highest"] is not None else top for p in points]
+        colour = colours[c % len(colours)]
+        ax.plot(x, low, "-o", color=colour, label=f"lowest, {axis1} = {value}")
+        if any(p["highest"] is not None for p in points):
+            ax.plot(x, high, "--s", color=colour, label=f"highest, {axis1} = {value}")
+        ax.fill_between(x, env["from"], low, color=colour, alpha=0.08)
+        ax.fill_between(x, high, top, color=colour, alpha=0.08)
+        for xi, p in zip(x, points):
+            if p.get("end_speed_limited_by", "setting") != "setting":
+                ax.plot([xi], [p["lowest"]], "x", color="black", markersize=9)
+    ax.set_xlabel(f"{axis0} [{unit0}]" if unit0 else axis0)
+    ax.set_ylabel(f"{env['speed_path']} [{unit}]")
+    limits = ", ".join(f"{l['metric']} {'<= ' + format(l['upper'], 'g') if l['upper'] is not None else ''}"
+                       f"{' >= ' + format(l['lower'], 'g') if l['lower'] is not None else ''} {l['unit']}"
+                       for l in env["limits"])
+    ax.set_title(f"Launch envelope: the settings between the lines meet {limits}\n"
+                 f"(shaded: infeasible; x: the motor's power or voltage limit set the end speed)", fontsize=9)
+    ax.set_ylim(env["from"], top)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    fig.tight_layout()
+    png = os.path.join(out_dir, "envelope.png")
+    save(fig, png)
+    return [png]
+
+
 def render_sweep(run_dir):
     """Reads a sweep folder and writes its plots and summary.md; returns the paths."""
+    if os.path.isfile(os.path.join(run_dir, "envelope.json")):
+        return plot_envelope(run_dir)
     csv_path = os.path.join(run_dir, "summary.csv")
     cases_dir = os.path.join(run_dir, "cases")
     statistics_path = os.path.join(run_dir, "statistics.json")

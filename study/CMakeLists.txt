@@ -6,6 +6,7 @@ add_library(study STATIC
   distributions.cpp
   background_rows.cpp
   energy_books.cpp
+  envelope.cpp
   fd_nlp.cpp
   interrupt.cpp
   launch.cpp

@@ -49,6 +49,10 @@ struct StoppedRun : RunError {
     int signal;
 };
 
+/// The sink off the bow (summary sink_off_bow_m) is the CG's fall below its
+/// height at lift-off over this long after it, s.
+constexpr double kSinkOffBowWindow = 3.0;
+
 struct LaunchOptions {
     bool progress = false;                      ///< progress on stderr
     /// Full fidelity: write the FE tyre meshes as a ParaView series (.pvd of

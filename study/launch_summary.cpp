@@ -31,16 +31,16 @@ void addPeaks(Summary& S, const Peaks& peaks, bool tail_bumper) {
     S["max_tail_bumper_force_N"] = tail_bumper ? std::optional<double>(peaks.tail_force) : std::nullopt;
     S["max_nlg_tyre_deflection_ratio"] = peaks.nlg_deflection_ratio;
     S["max_mlg_tyre_deflection_ratio"] = peaks.mlg_deflection_ratio;
+    S["motor_power_limited_time_s"] = peaks.power_limited_time;
+    S["motor_voltage_limited_time_s"] = peaks.voltage_limited_time;
 }
 
 // The sink off the bow: how far the CG falls below its height at lift-off
 // (the last tyre leaving the deck, at or past the bow) within the
-// kSinkWindow after it, when that lowest point is, and the airspeed at
+// kSinkOffBowWindow after it, when that lowest point is, and the airspeed at
 // lift-off. Heights and airspeed at lift-off are interpolated between rows.
 // Null without a lift-off, or when the run ends before the window does
 // (the lowest point might come later).
-constexpr double kSinkWindow = 3.0;
-
 void addSink(Summary& S, const TimeSeries& ser, const EventLog& log) {
     S["sink_off_bow_m"] = std::nullopt;
     S["sink_off_bow_time_s"] = std::nullopt;
@@ -59,11 +59,11 @@ void addSink(Summary& S, const TimeSeries& ser, const EventLog& log) {
         return y[k - 1] + w * (y[k] - y[k - 1]);
     };
     S["bow_airspeed_mps"] = at(v, t0);
-    if (t.back() < t0 + kSinkWindow - 1e-9) return;
+    if (t.back() < t0 + kSinkOffBowWindow - 1e-9) return;
     const double h0 = at(h, t0);
     double lowest = h0, when = t0;
     for (std::size_t i = 0; i < t.size(); ++i)
-        if (t[i] > t0 && t[i] <= t0 + kSinkWindow + 1e-9 && h[i] < lowest) lowest = h[i], when = t[i];
+        if (t[i] > t0 && t[i] <= t0 + kSinkOffBowWindow + 1e-9 && h[i] < lowest) lowest = h[i], when = t[i];
     S["sink_off_bow_m"] = h0 - lowest;
     S["sink_off_bow_time_s"] = when;
 }

@@ -24,6 +24,7 @@
 #include "model/fe_tyres.h"
 #include "model/reader.h"
 #include "model/units.h"
+#include "study/envelope.h"
 #include "study/launch.h"
 #include "study/monte_carlo.h"
 #include "study/optimization_file.h"
@@ -210,12 +211,36 @@ void calibratePin(ModelDocument& doc, const ModelSpec& spec, bool quiet) {
     }
 }
 
+// Runs a launch envelope (study/envelope.h) into o.out: exit status 0.
+int envelopeCommand(const Study& st, const SweepOptions& o, const std::string& verify, bool quiet) {
+    EnvelopeOptions eo;
+    eo.verify = verify;
+    eo.out = o.out;
+    eo.jobs = o.jobs;
+    eo.fidelity = o.fidelity;
+    if (!quiet)
+        eo.progress = [&](const std::string& where, const std::string& status, int done) {
+            std::cerr << fmt::format("  [{}] {}: {}\n", done, where, status);
+        };
+    installInterruptHandlers();
+    try {
+        const EnvelopeResult r = runEnvelope(st, eo);
+        if (!quiet)
+            std::cout << fmt::format("envelope {}: {} points, {} launches; {}/envelope.csv\n", st.file, r.points.size(),
+                                     r.launches, o.out);
+    } catch (const Interrupted&) {
+        std::cerr << fmt::format("envelope {}: interrupted; the points finished are in {}/envelope.csv\n", st.file, o.out);
+        throw;
+    }
+    return 0;
+}
+
 // Runs a study's cases (study/sweep.h): exit status 0 when every case ran,
 // 1 when any failed (each recorded in summary.csv with its message).
 // Under an MPI launcher (and built with MPI) the cases go to the ranks
 // (study/sweep_mpi.h) instead of threads.
 int sweepCommand(const std::string& file, const std::string& out, int jobs, bool resume, const std::string& fidelity,
-                 bool quiet) {
+                 const std::string& verify, bool quiet) {
     SweepOptions o;
     o.out = out.empty() ? "results/" + std::filesystem::path(file).stem().string() : out;
     o.jobs = jobs > 0 ? jobs : std::max(1u, std::thread::hardware_concurrency());
@@ -225,6 +250,7 @@ int sweepCommand(const std::string& file, const std::string& out, int jobs, bool
     if (launchedUnderMpi()) return mpiSweep(file, o, quiet);
 #endif
     const Study st = readStudy(file);
+    if (st.envelope) return envelopeCommand(st, o, verify, quiet);
     const std::size_t n = st.cases.size();
     if (!quiet)
         o.progress = [&](const std::string& name, const std::string& status, int done) {
@@ -300,7 +326,7 @@ int main(int argc, char** argv) {
     CLI::App app{"catapult: simulate catapult launches of carrier aircraft"};
     app.require_subcommand(1);
 
-    std::string model, out, fidelity, path, outfile;
+    std::string model, out, fidelity, path, outfile, verify;
     std::vector<std::string> sets, assignments;
     bool quiet = false, vtk = false;
 
@@ -362,8 +388,9 @@ int main(int argc, char** argv) {
     sweep->add_flag("--resume", resume, "keep the cases already recorded, run the rest");
     sweep->add_option("--fidelity", fidelity, "full or reduced (overrides the study's and the model's)")
         ->check(CLI::IsMember({"full", "reduced"}));
+    sweep->add_option("--verify", verify, "an envelope's corner check: full or none (overrides the study's)")
+        ->check(CLI::IsMember({"full", "none"}));
     sweep->add_flag("--quiet", quiet, "no progress on the terminal");
-    std::string verify;
     auto* optimize = app.add_subcommand("optimize", "choose model values (orifices, launch bar angle) with Ipopt to meet "
                                                     "an optimisation study's objective and constraints");
     optimize->add_option("STUDY", study, "optimisation study file (.xml)")->required();
@@ -417,6 +444,23 @@ int main(int argc, char** argv) {
             }
             if (isStudyFile(model)) {
                 const Study st = readStudy(model);
+                if (st.envelope) {
+                    const Envelope& e = *st.envelope;
+                    std::cout << fmt::format("study {}: a launch envelope on {}{}: {} from {} to {} (to {}), over\n",
+                                             model, st.model, st.fidelity.empty() ? "" : " (" + st.fidelity + " fidelity)",
+                                             e.speed_path, units::format(e.from, e.speed_unit),
+                                             units::format(e.to, e.speed_unit), units::format(e.tolerance, e.speed_unit));
+                    for (const Envelope::Axis& a : e.axes) {
+                        std::cout << "  " << a.path << ":";
+                        for (const std::string& v : a.values) std::cout << "  " << v;
+                        std::cout << "\n";
+                    }
+                    for (const StudyLimit& l : e.limits)
+                        std::cout << fmt::format("  limit {}{}{} {}\n", l.metric,
+                                                 std::isfinite(l.lower) ? fmt::format(" >= {:g}", l.lower) : "",
+                                                 std::isfinite(l.upper) ? fmt::format(" <= {:g}", l.upper) : "", l.unit);
+                    return 0;
+                }
                 std::cout << fmt::format("study {}: {} cases on {}{}\n", model, st.cases.size(), st.model,
                                          st.fidelity.empty() ? "" : " (" + st.fidelity + " fidelity)");
                 for (const StudyCase& c : st.cases) {
@@ -430,7 +474,7 @@ int main(int argc, char** argv) {
             std::cout << describeModel(spec);
             return 0;
         }
-        if (sweep->parsed()) return sweepCommand(study, out, jobs, resume, fidelity, quiet);
+        if (sweep->parsed()) return sweepCommand(study, out, jobs, resume, fidelity, verify, quiet);
         if (get->parsed()) {
             const ModelDocument doc = ModelDocument::load(model);
             std::cout << doc.get(path) << "\n";

@@ -27,7 +27,8 @@ const std::vector<std::string>& optimizableSummaryKeys() {
         "max_pitch_rate_dps_after_stroke_end", "pitch_deg_end", "climb_speed_end_mps", "height_end_m",
         "release_load_N", "separation_time_s", "nlg_liftoff_time_s", "min_tail_clearance_m",
         "max_tail_bumper_force_N", "hookup_nlg_stroke_m", "hookup_holdback_force_N", "sink_off_bow_m",
-        "sink_off_bow_time_s", "bow_airspeed_mps"};
+        "sink_off_bow_time_s", "bow_airspeed_mps", "work_catapult_J", "motor_power_limited_time_s",
+        "motor_voltage_limited_time_s"};
     return keys;
 }
 

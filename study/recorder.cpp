@@ -86,6 +86,12 @@ void WindowPeak::add(double t, double value) {
 void Peaks::addRow(double t, const Snapshot& r) {
     nlg_force_10ms.add(t, r.gears[0].normal);
     mlg_force_10ms.add(t, r.gears[1].normal + r.gears[2].normal);
+    if (t > last_row_time) {
+        const double dt = t - last_row_time;
+        if (r.catapult.motor.power_limited) power_limited_time += dt;
+        if (r.catapult.motor.voltage_limited) voltage_limited_time += dt;
+    }
+    last_row_time = t;
 }
 
 void Peaks::add(const Snapshot& r) {
@@ -114,6 +120,9 @@ void Peaks::merge(const Peaks& o) {
     mlg_deflection_ratio = std::max(mlg_deflection_ratio, o.mlg_deflection_ratio);
     nlg_force_10ms = o.nlg_force_10ms;
     mlg_force_10ms = o.mlg_force_10ms;
+    power_limited_time = o.power_limited_time;
+    voltage_limited_time = o.voltage_limited_time;
+    last_row_time = o.last_row_time;
 }
 
 Recorder::Recorder(const LaunchModel& m, const EnergyAudit& audit, double x0, double shuttle_start,

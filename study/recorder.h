@@ -44,6 +44,11 @@ struct Peaks {
     /// mean takes out while it keeps the release peak and the gears' own
     /// modes (the strut and tyre at about 20 Hz lose under 10 %).
     WindowPeak nlg_force_10ms{0.010}, mlg_force_10ms{0.010};
+    /// How long the catapult's motor ran at its power limit and at its
+    /// voltage limit, over the recorded rows (each row's state held to the
+    /// next), s.
+    double power_limited_time = 0, voltage_limited_time = 0;
+    double last_row_time = std::numeric_limits<double>::quiet_NaN();
     void add(const Snapshot& r);
     /// A recorded row (every output interval): the windowed peaks.
     void addRow(double t, const Snapshot& r);

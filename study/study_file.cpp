@@ -258,34 +258,8 @@ public:
         }
         if (m.vary.empty()) fail(mc, "<monte_carlo> has no <vary> (the paths whose scatter it studies)");
 
-        for (const XMLElement* l = mc->FirstChildElement("limit"); l; l = l->NextSiblingElement("limit")) {
-            allow(l, study_schema::studyElement("limit"));
-            MonteCarloLimit limit;
-            limit.line = l->GetLineNum();
-            limit.metric = required(l, "metric", "a numeric summary key, e.g. max_nlg_force_N");
-            const auto& keys = optimizableSummaryKeys();
-            if (std::find(keys.begin(), keys.end(), limit.metric) == keys.end())
-                fail(l, fmt::format("<limit> metric '{}' is not a numeric summary key of the run{}", limit.metric,
-                                    schema::suggest(limit.metric, keys)));
-            limit.unit = metricUnit(limit.metric);
-            const units::Unit u = units::parseUnit(limit.unit);
-            const auto bound = [&](const char* attribute) {
-                try {
-                    return units::toSI(required(l, attribute, "a bound in the key's unit"), u.dimension, limit.unit) / u.scale;
-                } catch (const units::ValueError& err) {
-                    fail(l, fmt::format("<limit> attribute '{}': {} (in {})", attribute, err.what(),
-                                        limit.unit.empty() ? "a plain number" : limit.unit));
-                }
-            };
-            if (!l->Attribute("lower") && !l->Attribute("upper"))
-                fail(l, fmt::format("<limit> on {} needs lower, upper or both", limit.metric));
-            if (l->Attribute("lower")) limit.lower = bound("lower");
-            if (l->Attribute("upper")) limit.upper = bound("upper");
-            if (!(limit.lower < limit.upper))
-                fail(l, fmt::format("<limit> on {}: lower is not below upper", limit.metric));
-            if (l->Attribute("reason")) limit.reason = trimmed(l->Attribute("reason"));
-            m.limits.push_back(std::move(limit));
-        }
+        for (const XMLElement* l = mc->FirstChildElement("limit"); l; l = l->NextSiblingElement("limit"))
+            m.limits.push_back(limit(l));
 
         // The uniform numbers, then the draws, variable by variable.
         std::mt19937_64 rng(m.seed);
@@ -325,6 +299,87 @@ public:
         return m;
     }
 
+    // <limit metric="KEY" lower="..." upper="..." reason="..."/>, the bounds in the key's unit.
+    StudyLimit limit(const XMLElement* l) const {
+        allow(l, study_schema::studyElement("limit"));
+        StudyLimit limit;
+        limit.line = l->GetLineNum();
+        limit.metric = required(l, "metric", "a numeric summary key, e.g. max_nlg_force_N");
+        const auto& keys = optimizableSummaryKeys();
+        if (std::find(keys.begin(), keys.end(), limit.metric) == keys.end())
+            fail(l, fmt::format("<limit> metric '{}' is not a numeric summary key of the run{}", limit.metric,
+                                schema::suggest(limit.metric, keys)));
+        limit.unit = metricUnit(limit.metric);
+        const units::Unit u = units::parseUnit(limit.unit);
+        const auto bound = [&](const char* attribute) {
+            try {
+                return units::toSI(required(l, attribute, "a bound in the key's unit"), u.dimension, limit.unit) / u.scale;
+            } catch (const units::ValueError& err) {
+                fail(l, fmt::format("<limit> attribute '{}': {} (in {})", attribute, err.what(),
+                                    limit.unit.empty() ? "a plain number" : limit.unit));
+            }
+        };
+        if (!l->Attribute("lower") && !l->Attribute("upper"))
+            fail(l, fmt::format("<limit> on {} needs lower, upper or both", limit.metric));
+        if (l->Attribute("lower")) limit.lower = bound("lower");
+        if (l->Attribute("upper")) limit.upper = bound("upper");
+        if (!(limit.lower < limit.upper)) fail(l, fmt::format("<limit> on {}: lower is not below upper", limit.metric));
+        if (l->Attribute("reason")) limit.reason = trimmed(l->Attribute("reason"));
+        return limit;
+    }
+
+    // A launch envelope: its range, its two axes and its limits.
+    Envelope envelope(const XMLElement* e, const ModelDocument& doc) const {
+        const schema::Element& table = study_schema::studyElement("envelope");
+        allow(e, table);
+        Envelope env;
+        env.line = e->GetLineNum();
+        if (const char* p = e->Attribute("speed_path")) env.speed_path = trimmed(p);
+        const schema::Attribute* a = nullptr;
+        try {
+            a = &doc.attribute(env.speed_path);
+        } catch (const InputError& err) {
+            fail(e, fmt::format("<envelope> speed_path '{}': {}", env.speed_path, err.detail));
+        }
+        if (a->kind != schema::Kind::Real)
+            fail(e, fmt::format("<envelope> speed_path '{}' is not a number", env.speed_path));
+        env.speed_unit = a->unit;
+        const auto speed = [&](const char* attribute) {
+            const std::string text = required(e, attribute, "a speed setting in the path's unit");
+            try {
+                return schema::readReal(*a, text);
+            } catch (const units::ValueError& err) {
+                fail(e, fmt::format("<envelope> attribute '{}': {} (allowed: {})", attribute, err.what(), a->allowed()));
+            }
+        };
+        env.from = speed("from");
+        env.to = speed("to");
+        if (!(env.from < env.to)) fail(e, "<envelope> from must be below to (the speeds searched)");
+        env.tolerance = e->Attribute("tolerance") ? pathValue(e, "tolerance", *a, env.speed_path) : 0.05;
+        if (!(env.tolerance > 0) || env.tolerance > (env.to - env.from) / 4)
+            fail(e, "<envelope> tolerance must be > 0 and at most a quarter of to - from");
+        env.scan = e->Attribute("scan") ? integer(e, table, "scan") : 6;
+        env.verify = e->Attribute("verify") ? trimmed(e->Attribute("verify")) : std::string("full");
+        if (env.verify != "full" && env.verify != "none")
+            fail(e, fmt::format("<envelope> attribute 'verify': '{}' is not full or none", env.verify));
+        for (const XMLElement* x = e->FirstChildElement("axis"); x; x = x->NextSiblingElement("axis")) {
+            const Axis ax = axis(x, true);
+            if (ax.path == env.speed_path) fail(x, "<axis> cannot vary the envelope's own speed_path");
+            env.axes.push_back({ax.path, ax.values, ax.line});
+        }
+        if (env.axes.size() != 2)
+            fail(e, fmt::format("<envelope> needs two <axis> (a mass path, then the wind over deck), found {}",
+                                env.axes.size()));
+        if (env.axes[0].path == env.axes[1].path) fail(e, "<envelope> axes must vary two different paths");
+        if (env.axes[0].values.size() * env.axes[1].values.size() > 1000)
+            fail(e, "<envelope> has more than 1000 points (each a search of some ten launches): split the study");
+        for (const XMLElement* l = e->FirstChildElement("limit"); l; l = l->NextSiblingElement("limit"))
+            env.limits.push_back(limit(l));
+        if (env.limits.empty())
+            fail(e, "<envelope> has no <limit> (the sink off the bow sets its lowest speed, the loads its highest)");
+        return env;
+    }
+
     static std::string allowedList(std::initializer_list<const char*> names) {
         std::string out;
         for (const char* n : names) out += (out.empty() ? "" : ", ") + std::string(n);
@@ -356,10 +411,10 @@ public:
 
         const int kinds = (root->FirstChildElement("case") ? 1 : 0) + (root->FirstChildElement("grid") ? 1 : 0) +
                           (root->FirstChildElement("latin_hypercube") ? 1 : 0) +
-                          (root->FirstChildElement("monte_carlo") ? 1 : 0);
+                          (root->FirstChildElement("monte_carlo") ? 1 : 0) + (root->FirstChildElement("envelope") ? 1 : 0);
         if (kinds != 1)
             fail(root, "<study> needs exactly one of: <case> elements (a list), one <grid>, one <latin_hypercube>, "
-                       "one <monte_carlo>");
+                       "one <monte_carlo>, one <envelope>");
 
         // The base model, read now: a Monte Carlo study's draws need its
         // paths' units and values.
@@ -377,6 +432,7 @@ public:
         }
 
         std::vector<Draft> drafts;
+        std::vector<Draft> envelope_checks;  // an envelope's grid points at its range's ends: checked, not run
         if (root->FirstChildElement("case")) {
             for (const XMLElement* c = root->FirstChildElement("case"); c; c = c->NextSiblingElement("case")) {
                 allow(c, study_schema::studyElement("case"));
@@ -393,7 +449,11 @@ public:
                 axes.push_back(axis(e, true));
             if (axes.empty()) fail(g, "<grid> has no <axis>: a grid of no points runs nothing");
             std::size_t total = 1;
-            for (const Axis& a : axes) total *= a.values.size();
+            for (const Axis& a : axes) {
+                total *= a.values.size();
+                if (total > 10000)
+                    fail(g, "<grid> has more than 10000 points (every case is checked before any runs): split the study");
+            }
             for (std::size_t k = 0; k < total; ++k) {
                 Draft d{fmt::format("grid_{:03d}", k + 1), {}, g->GetLineNum(), {}};
                 std::size_t rest = k;
@@ -406,6 +466,22 @@ public:
                 d.overrides = o;
                 drafts.push_back(std::move(d));
             }
+        } else if (const XMLElement* env = root->FirstChildElement("envelope")) {
+            if (env->NextSiblingElement("envelope")) fail(env->NextSiblingElement("envelope"), "a study has one <envelope>");
+            s.envelope = envelope(env, base_doc);
+            // Each grid point's model at both ends of the range, checked now.
+            const Envelope& e = *s.envelope;
+            for (const std::string& v0 : e.axes[0].values)
+                for (const std::string& v1 : e.axes[1].values)
+                    for (const double speed : {e.from, e.to}) {
+                        Draft d{fmt::format("envelope point {} = {}, {} = {}", e.axes[0].path, v0, e.axes[1].path, v1),
+                                {{e.axes[0].path, v0, e.axes[0].line},
+                                 {e.axes[1].path, v1, e.axes[1].line},
+                                 {e.speed_path, units::format(speed, e.speed_unit, 12), e.line}},
+                                e.line,
+                                {}};
+                        envelope_checks.push_back(std::move(d));
+                    }
         } else if (const XMLElement* mc = root->FirstChildElement("monte_carlo")) {
             if (mc->NextSiblingElement("monte_carlo")) fail(mc->NextSiblingElement("monte_carlo"), "a study has one <monte_carlo>");
             ModelDocument doc = base_doc;  // the mean's default: the model's value with the common overrides
@@ -446,7 +522,7 @@ public:
                 drafts.push_back(std::move(d));
             }
         }
-        if (drafts.empty()) fail(root, "<study> has no case to run");
+        if (drafts.empty() && !s.envelope) fail(root, "<study> has no case to run");
 
         // Names: unique, and usable as folder names.
         std::map<std::string, int> seen;
@@ -492,6 +568,26 @@ public:
             }
             s.cases.push_back(std::move(c));
         }
+        for (const Draft& d : envelope_checks) {
+            ModelDocument doc = base_doc;
+            std::vector<Override> all = common;
+            all.insert(all.end(), d.overrides.begin(), d.overrides.end());
+            for (const Override& o : all) {
+                try {
+                    applyOverrides(doc, {o.path + "=" + o.value});
+                } catch (const InputError& e) {
+                    throw InputError(file_, o.line, fmt::format("{}: {}", d.name, e.detail));
+                }
+            }
+            if (!s.fidelity.empty()) doc.set("simulation@fidelity", s.fidelity);
+            try {
+                readModel(doc);
+            } catch (const InputError& e) {
+                throw InputError(file_, d.line, fmt::format("{}, {}: the model: {}", d.name, d.overrides.back().value, e.detail));
+            }
+        }
+        if (s.envelope)
+            for (const Override& o : common) s.envelope->overrides.push_back(o.path + "=" + o.value);
         return s;
     }
 

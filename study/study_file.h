@@ -74,7 +74,7 @@ struct MonteCarloVary {
 
 /// A limit on a summary key: a case exceeds it when the key is below
 /// `lower` or above `upper` (in the key's unit).
-struct MonteCarloLimit {
+struct StudyLimit {
     std::string metric;
     std::string unit;          ///< the key's unit, by its suffix
     double lower = -std::numeric_limits<double>::infinity();
@@ -88,7 +88,28 @@ struct MonteCarlo {
     unsigned seed = 1;
     std::string sampling;      ///< latin_hypercube or random
     std::vector<MonteCarloVary> vary;
-    std::vector<MonteCarloLimit> limits;
+    std::vector<StudyLimit> limits;
+};
+
+/// A launch envelope (study/envelope.h): over a grid of two paths (a mass
+/// and the wind over deck), the lowest and the highest catapult setting
+/// that meet every limit.
+struct Envelope {
+    struct Axis {
+        std::string path;
+        std::vector<std::string> values;  ///< as the study writes them, with their unit
+        int line = 0;
+    };
+    std::string speed_path = "catapult@end_speed";
+    std::string speed_unit;      ///< the speed path's display unit
+    double from = 0, to = 0;     ///< the range searched, SI
+    double tolerance = 0;        ///< the search's resolution, SI
+    int scan = 0;                ///< evenly spaced speeds tried first, from … to
+    std::string verify;          ///< full: the corners at full fidelity; none
+    std::vector<Axis> axes;      ///< two: the chart's abscissa, then a line per value
+    std::vector<StudyLimit> limits;
+    std::vector<std::string> overrides;  ///< the study's <set> assignments, PATH=VALUE, every launch
+    int line = 0;
 };
 
 struct Study {
@@ -98,6 +119,7 @@ struct Study {
     std::vector<std::string> paths;  ///< every path a case overrides, in order of first appearance
     std::vector<StudyCase> cases;
     std::optional<MonteCarlo> monte_carlo;  ///< a Monte Carlo study's sampling and limits
+    std::optional<Envelope> envelope;       ///< a launch envelope's grid, range and limits (no cases)
 };
 
 /// Reads and checks a study file. Throws InputError (file, line, case).

@@ -9,6 +9,10 @@
 namespace catapult::study_schema {
 namespace {
 
+// A study's largest number of cases (every one's model is read and checked
+// before any runs: about a millisecond each).
+constexpr double kMaxCases = 10000;
+
 using schema::Attribute;
 using schema::Element;
 using schema::Kind;
@@ -124,7 +128,7 @@ const std::vector<Element>& studyStore() {
                 "<latin_hypercube> (catapult sweep)",
                 {modelFile(), fidelity("The fidelity of every case's launch"),
                  studyName()},
-                {"set", "case", "grid", "latin_hypercube", "monte_carlo"}),
+                {"set", "case", "grid", "latin_hypercube", "monte_carlo", "envelope"}),
         setElement("A model value for every case (or, inside a <case>, for that case): a model path and its value"),
         element("case", "One case: its name (its folder under cases/) and the values it sets",
                 {text("name", "The case's name: letters, digits, '_', '-' and '.' (it names the case's folder)", true)},
@@ -133,14 +137,14 @@ const std::vector<Element>& studyStore() {
         element("latin_hypercube",
                 "A Latin hypercube sample of its axes' ranges (cases lhs_001, ...): each axis's range cut into "
                 "'samples' strata, one sample in each, paired at random",
-                {integer("samples", "The number of cases", 1, std::numeric_limits<double>::infinity(), true),
+                {integer("samples", "The number of cases (each is checked before any runs)", 1, kMaxCases, true),
                  integer("seed", "The random generator's seed: the same seed gives the same cases", 0, 2147483647.0,
                          false, "1")},
                 {"axis"}),
         element("monte_carlo",
                 "A Monte Carlo study (cases mc_001, ...): each <vary>'s path drawn from its distribution, and "
                 "limits on summary keys whose exceedance probability the statistics give",
-                {integer("samples", "The number of cases", 1, std::numeric_limits<double>::infinity(), true),
+                {integer("samples", "The number of cases (each is checked before any runs)", 1, kMaxCases, true),
                  integer("seed", "The random generator's seed: the same seed gives the same cases", 0, 2147483647.0,
                          false, "1"),
                  choice("sampling", {"latin_hypercube", "random"},
@@ -164,7 +168,23 @@ const std::vector<Element>& studyStore() {
                  quantity("upper", "The upper end (uniform, triangular)", "the path's", false, "required there"),
                  quantity("min", "The truncation's lower bound", "the path's", false, "none"),
                  quantity("max", "The truncation's upper bound", "the path's", false, "none")}),
-        element("limit", "A limit on a summary key: the statistics give the probability of exceeding it",
+        element("envelope",
+                "A launch envelope (catapult sweep): over the grid of its two axes (a mass path, then the wind over "
+                "deck), the lowest and the highest catapult setting that meet every limit, found by a scan and a "
+                "root finder on the study's fidelity",
+                {[] {
+                     Attribute a = text("speed_path", "The catapult setting searched");
+                     a.default_note = "catapult@end_speed";
+                     return a;
+                 }(),
+                 quantity("from", "The lowest setting searched", "the speed path's", true),
+                 quantity("to", "The highest setting searched", "the speed path's", true),
+                 quantity("tolerance", "The search's resolution", "the speed path's", false, "0.05 m/s"),
+                 integer("scan", "Evenly spaced settings tried first, from ... to, to bracket the limits", 3, 50, false,
+                         "6"),
+                 choice("verify", {"full", "none"}, "Run the envelope's corners at full fidelity", false, "full")},
+                {"axis", "limit"}),
+        element("limit", "A limit on a summary key: a Monte Carlo study gives the probability of exceeding it, an envelope the settings that meet it",
                 {choice("metric", optimizableSummaryKeys(), "A numeric summary key of the run (summary.json)", true),
                  quantity("lower", "The lowest allowed value", "the key's (its suffix)", false, "none"),
                  quantity("upper", "The highest allowed value", "the key's (its suffix)", false, "none"),
@@ -179,7 +199,7 @@ const std::vector<Element>& studyStore() {
                  quantity("to", "The last point or the range's upper end", "the path's (the same for from and to)",
                           false, "required unless values"),
                  integer("points", "In a grid: the number of evenly spaced points from 'from' to 'to'", 1,
-                         std::numeric_limits<double>::infinity(), false, "required with from and to")}),
+                         kMaxCases, false, "required with from and to")}),
     };
     return store;
 }

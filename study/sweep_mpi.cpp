@@ -88,6 +88,14 @@ int mpiSweep(const std::string& study_file, const SweepOptions& options, bool qu
     // running at their next step; rank 0 then hands out no more, and every
     // rank ends once its case has stopped.
     installInterruptHandlers();
+    if (study && study->envelope) {
+        if (rank == 0)
+            std::cerr << fmt::format("{}: an envelope's search runs on threads (catapult sweep --jobs N), not over MPI "
+                                     "ranks\n",
+                                     study_file);
+        study.reset();
+        status = 2;
+    }
     if (rank != 0) {
         const int signal = study ? work(*study, options) : 0;
         if (signal) return 128 + signal;  // no MPI_Finalize: see below

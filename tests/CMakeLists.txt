@@ -78,6 +78,7 @@ catapult_test_suite(verification_tests verification
 )
 catapult_test_suite(integration_tests integration
   test_background_rows.cpp
+  test_envelope.cpp
   test_equilibrium.cpp
   test_launch.cpp
   test_sweep.cpp

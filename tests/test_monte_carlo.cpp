@@ -282,15 +282,18 @@ TEST(MonteCarloStudy, BadInputNamesFileLineAndElement) {
                                              "    <limit metric=\"max_nlg_force_N\"/>",
                      "needs lower, upper or both", 5);
     expectStudyError("no_vary", "", "has no <vary>", 3);
-    const std::string zero = studyFile("zero_samples", "  <monte_carlo samples=\"0\">\n"
-                                                       "    <vary path=\"aircraft@mass\" distribution=\"normal\" sigma=\"1 %\"/>\n"
-                                                       "  </monte_carlo>\n");
-    try {
-        readStudy(zero);
-        ADD_FAILURE() << "samples 0 taken";
-    } catch (const InputError& e) {
-        EXPECT_EQ(e.line, 3);
-        EXPECT_NE(std::string(e.what()).find("'samples': 0 is not >= 1"), std::string::npos) << e.what();
+    for (const char* samples : {"0", "20000", "-3", "1.5"}) {
+        const std::string path = studyFile(std::string("samples_") + samples,
+                                           std::string("  <monte_carlo samples=\"") + samples + "\">\n"
+                                           "    <vary path=\"aircraft@mass\" distribution=\"normal\" sigma=\"1 %\"/>\n"
+                                           "  </monte_carlo>\n");
+        try {
+            readStudy(path);
+            ADD_FAILURE() << "samples " << samples << " taken";
+        } catch (const InputError& e) {
+            EXPECT_EQ(e.line, 3);
+            EXPECT_NE(std::string(e.what()).find("attribute 'samples'"), std::string::npos) << e.what();
+        }
     }
 }
 

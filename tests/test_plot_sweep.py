@@ -293,6 +293,51 @@ def test_bad_input(sweep, tmp):
     check("neither a run folder" in err, "empty folder: the message", err.strip())
 
 
+def test_monte_carlo(tmp):
+    """A Monte Carlo sweep (6 samples, 0.6 s): its histograms and scatter plots."""
+    study = os.path.join(tmp, "mc.xml")
+    with open(study, "w", encoding="utf-8") as f:
+        f.write(f'<?xml version="1.0"?>\n<study model="{MODEL}" fidelity="reduced">\n'
+                '  <set path="simulation@t_end" value="0.6 s"/>\n'
+                '  <monte_carlo samples="6" seed="2">\n'
+                '    <vary path="aircraft@mass" distribution="normal" sigma="2 %"/>\n'
+                '    <vary path="holdback/release_element@ultimate" distribution="normal" sigma="3 %"/>\n'
+                '    <limit metric="release_load_N" upper="185 kN" reason="a test"/>\n'
+                '  </monte_carlo>\n</study>\n')
+    out = os.path.join(tmp, "mc")
+    r = subprocess.run([CATAPULT, "sweep", study, "--quiet", "--jobs", "2", "--out", out],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, "monte carlo sweep ran", r.returncode, r.stderr)
+    rc, err = plot(out)
+    check(rc == 0, "monte carlo: exit status", rc, err)
+    for name in ("mc_histograms.png", "mc_scatter.png"):
+        check(is_png(os.path.join(out, "plots", name)), f"monte carlo: {name} written")
+    check(not os.path.exists(os.path.join(out, "plots", "pitch.png")),
+          "monte carlo: no overlay of every case's time series")
+    check("Monte Carlo" in read_md(out), "monte carlo: summary.md says what the statistics are")
+
+
+def test_envelope(tmp):
+    """A launch envelope of 2 x 2 points: its chart."""
+    study = os.path.join(tmp, "env.xml")
+    with open(study, "w", encoding="utf-8") as f:
+        f.write(f'<?xml version="1.0"?>\n<study model="{MODEL}" fidelity="reduced">\n'
+                '  <set path="simulation@t_end" value="7 s"/>\n'
+                '  <set path="simulation@output_interval" value="5 ms"/>\n'
+                '  <envelope from="40 m/s" to="90 m/s" tolerance="0.5 m/s" scan="4" verify="none">\n'
+                '    <axis path="aircraft@mass" values="16 t; 24 t"/>\n'
+                '    <axis path="deck@wind_over_deck" values="0 kn; 30 kn"/>\n'
+                '    <limit metric="sink_off_bow_m" upper="3 m"/>\n'
+                '  </envelope>\n</study>\n')
+    out = os.path.join(tmp, "env")
+    r = subprocess.run([CATAPULT, "sweep", study, "--quiet", "--jobs", "2", "--out", out],
+                       capture_output=True, text=True)
+    check(r.returncode == 0, "envelope ran", r.returncode, r.stderr)
+    rc, err = plot(out)
+    check(rc == 0, "envelope: exit status", rc, err)
+    check(is_png(os.path.join(out, "plots", "envelope.png")), "envelope: envelope.png written")
+
+
 def main():
     ensure_plotting_python()
     if not os.access(CATAPULT, os.X_OK):
@@ -307,6 +352,8 @@ def main():
         test_bad_input(sweep, tmp)
         test_python_without_matplotlib(sweep, tmp)
         test_sweep(sweep)
+        test_monte_carlo(tmp)
+        test_envelope(tmp)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     if failures:

@@ -213,7 +213,27 @@ TEST(StudySchema, EveryAttributeOfTheStudyTablesIsRead) {
                                "mode=\"40 deg\" upper=\"44 deg\"/>\n"
                                "    <limit metric=\"max_nlg_force_N\" lower=\"1 kN\" upper=\"360 kN\" reason=\"a reason\"/>\n"
                                "  </monte_carlo>\n</study>\n");
-    expectEveryTableAttributeUsed(study_schema::studyTables(), {listed, grid, lhs, mc});
+    const std::string envelope = scratchFile(
+        "every.envelope.xml",
+        head + ">\n  <envelope speed_path=\"catapult@end_speed\" from=\"40 m/s\" to=\"90 m/s\" tolerance=\"0.2 m/s\" "
+               "scan=\"5\" verify=\"none\">\n"
+               "    <axis path=\"aircraft@mass\" values=\"16 t; 24 t\"/>\n"
+               "    <axis path=\"deck@wind_over_deck\" from=\"0 kn\" to=\"30 kn\" points=\"4\"/>\n"
+               "    <limit metric=\"sink_off_bow_m\" upper=\"3 m\"/>\n"
+               "  </envelope>\n</study>\n");
+    expectEveryTableAttributeUsed(study_schema::studyTables(), {listed, grid, lhs, mc, envelope});
+    const Study e = readStudy(envelope);
+    ASSERT_TRUE(e.envelope);
+    EXPECT_TRUE(e.cases.empty());
+    EXPECT_EQ(e.envelope->speed_path, "catapult@end_speed");
+    EXPECT_DOUBLE_EQ(e.envelope->from, 40);
+    EXPECT_DOUBLE_EQ(e.envelope->to, 90);
+    EXPECT_DOUBLE_EQ(e.envelope->tolerance, 0.2);
+    EXPECT_EQ(e.envelope->scan, 5);
+    EXPECT_EQ(e.envelope->verify, "none");
+    ASSERT_EQ(e.envelope->axes.size(), 2u);
+    EXPECT_EQ(e.envelope->axes[1].values.size(), 4u);
+    ASSERT_EQ(e.envelope->limits.size(), 1u);
     const Study m = readStudy(mc);
     ASSERT_TRUE(m.monte_carlo);
     EXPECT_EQ(m.monte_carlo->seed, 5u);

@@ -160,7 +160,7 @@ TEST(StudyFile, BadInputNamesFileLineAndCase) {
 )", "40 kg", {"case 'a'", "angle"});
     expectStudyError("empty", "", "<study", {"exactly one of"});
     expectStudyError("zero_points", R"(  <grid><axis path="launch_bar@angle" from="35 deg" to="45 deg" points="0"/></grid>
-)", "points=\"0\"", {"attribute 'points': 0 is not >= 1 (a grid of no points runs nothing)"});
+)", "points=\"0\"", {"attribute 'points': 0 is not in [1, 10000] (a grid of no points runs nothing)"});
     expectStudyError("no_axis", R"(  <grid>
   </grid>
 )", "<grid>", {"no <axis>"});
