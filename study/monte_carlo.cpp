@@ -116,7 +116,7 @@ void writeMonteCarloStatistics(const Study& study, const std::string& out) {
 
     Json limits = Json::array();
     std::string md_limits;
-    for (const MonteCarloLimit& l : mc.limits) {
+    for (const StudyLimit& l : mc.limits) {
         const auto it = columns.find(l.metric);
         const std::size_t n = it == columns.end() ? 0 : it->second.values.size();
         std::size_t k = 0;
@@ -172,7 +172,7 @@ void writeMonteCarloStatistics(const Study& study, const std::string& out) {
     // The rank correlations of the limits' keys (or, without limits, of
     // every key) in the Markdown: what drives the scatter that matters.
     std::vector<std::string> shown;
-    for (const MonteCarloLimit& l : mc.limits)
+    for (const StudyLimit& l : mc.limits)
         if (std::find(shown.begin(), shown.end(), l.metric) == shown.end()) shown.push_back(l.metric);
     if (shown.empty())
         for (const auto& [k, col] : columns) shown.push_back(k);
