@@ -64,8 +64,11 @@ endif()
 # (scripts/test.sh --sanitize builds build-sanitize/ with it and runs the
 # unit and verification tests; the libraries from Debian stay as they are).
 option(CATAPULT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# UndefinedBehaviorSanitizer's checks stay recoverable so that
+# tests/sanitizer/ubsan.supp can pass over what Simbody's own headers do;
+# UBSAN_OPTIONS=halt_on_error=1 makes every other report fatal.
 if(CATAPULT_SANITIZE AND NOT CATAPULT_FUZZ)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

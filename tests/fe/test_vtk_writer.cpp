@@ -525,7 +525,8 @@ TEST(VtkSeries, FilesAppearWholeAndUnnamedPartsUseTheSeriesName) {
     series.writeFrame(0.5, g);
     EXPECT_EQ(filesIn(dir.path()),
               (std::vector<std::string>{"tyre.pvd", "tyre_000000.vtu", "tyre_000001.vtu"}));
-    const auto sets = parseFile(series.pvdPath()).child("Collection").all("DataSet");
+    const XmlNode pvd = parseFile(series.pvdPath());  // alive while `sets` points into it
+    const auto sets = pvd.child("Collection").all("DataSet");
     ASSERT_EQ(sets.size(), 2u);
     EXPECT_EQ(sets[1]->attr("timestep"), "0.5");
     EXPECT_EQ(sets[1]->attr("file"), "tyre_000001.vtu");
