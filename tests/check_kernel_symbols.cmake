@@ -42,6 +42,12 @@ foreach(i RANGE ${last})
     if(target STREQUAL BASELINE AND name MATCHES "^catapult::fe::detail::(hex8Reference|membraneReference)\\(")
       continue()
     endif()
+    # The compiler's pointer to the C++ personality routine (emitted where
+    # code has unwind tables, as under the sanitizers): data, the same in
+    # every object, no instructions of any target.
+    if(name STREQUAL "DW.ref.__gxx_personality_v0")
+      continue()
+    endif()
     message(SEND_ERROR "${target} kernels define a symbol outside catapult::fe::${target}: ${name}")
     set(failed TRUE)
   endforeach()
