@@ -30,9 +30,9 @@ struct Result {
     std::string output;  // stdout and stderr together
 };
 
-// The program with these arguments; env: "NAME=VALUE" settings before it.
-Result run(const std::string& args, const std::string& env = "") {
-    const std::string cmd = (env.empty() ? "" : "env " + env + " ") + std::string(CATAPULT_BINARY) + " " + args + " 2>&1";
+// A shell command's exit status (−1 if it did not start or exit) and its
+// standard output.
+Result shell(const std::string& cmd) {
     FILE* p = popen(cmd.c_str(), "r");
     std::string out;
     std::array<char, 4096> buf{};
@@ -41,9 +41,32 @@ Result run(const std::string& args, const std::string& env = "") {
     return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
 }
 
+// The program with these arguments; env: "NAME=VALUE" settings before it.
+Result run(const std::string& args, const std::string& env = "") {
+    return shell((env.empty() ? "" : "env " + env + " ") + std::string(CATAPULT_BINARY) + " " + args + " 2>&1");
+}
+
+// The exit status a shell command echoes on its last line (−1 if none).
+int echoedStatus(const std::string& cmd) {
+    const std::string out = shell(cmd).output;
+    return out.empty() ? -1 : std::stoi(out);
+}
+
+
 
 fs::path scratch(const std::string& name) { return catapult::test_files::scratch("cli", name); }
 using catapult::test_files::readFile;
+
+// A study of 30 short reduced cases (the launch bar angle from 30°).
+std::string thirtyCaseStudy(const std::string& name) {
+    const std::string study = scratch(name).string();
+    std::ofstream f(study);
+    f << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<study model=\"" << kModel << "\" fidelity=\"reduced\">\n";
+    for (int i = 0; i < 30; ++i)
+        f << "  <case name=\"c" << i << "\"><set path=\"launch_bar@angle\" value=\"" << 30 + 0.5 * i << " deg\"/></case>\n";
+    f << "</study>\n";
+    return study;
+}
 
 // The default model without its tyres' calibration rows, written once: its
 // tyres on their analytic curves, which --set can soften.
@@ -207,14 +230,8 @@ TEST(Cli, MpiSweepWritesWhatTheThreadedOneDoes) {
     // popen's shell runs the launcher; its output comes back as run()'s does.
     // Three 0.4 s cases take a second or two: 120 s means the ranks are stuck
     // (as when every rank took itself for rank 0 and waited for the others).
-    const std::string cmd = "timeout 120 " + std::string(CATAPULT_TEST_MPIEXEC) + " -np 2 --oversubscribe" + root + " " +
-                            CATAPULT_BINARY + " sweep " + study + " --quiet --out " + mpi.string() + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    Result m{-1, ""};
-    std::array<char, 4096> buf{};
-    while (p && fgets(buf.data(), buf.size(), p)) m.output += buf.data();
-    const int rc = p ? pclose(p) : -1;
-    m.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+    const Result m = shell("timeout 120 " + std::string(CATAPULT_TEST_MPIEXEC) + " -np 2 --oversubscribe" + root + " " +
+                           CATAPULT_BINARY + " sweep " + study + " --quiet --out " + mpi.string() + " 2>&1");
     ASSERT_EQ(m.status, 0) << m.output;
     ASSERT_EQ(run("sweep " + study + " --quiet --jobs 2 --out " + threads.string()).status, 0);
     // Column by column, leaving out the wall times.
@@ -249,15 +266,7 @@ TEST(Cli, MpiSweepWritesWhatTheThreadedOneDoes) {
 // passes SIGTERM on to the ranks a second later and kills them a second
 // after that: the ranks end within that second, exit status mpirun's own).
 TEST(Cli, MpiSweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
-    const std::string study = scratch("mpi_many_cases.xml").string();
-    {
-        std::ofstream f(study);
-        f << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<study model=\"" << kModel << "\" fidelity=\"reduced\">\n";
-        for (int i = 0; i < 30; ++i)
-            f << "  <case name=\"c" << i << "\"><set path=\"launch_bar@angle\" value=\"" << 30 + 0.5 * i
-              << " deg\"/></case>\n";
-        f << "</study>\n";
-    }
+    const std::string study = thirtyCaseStudy("mpi_many_cases.xml");
     const std::string root = ::geteuid() == 0 ? " --allow-run-as-root" : "";
     const std::string launcher = std::string(CATAPULT_TEST_MPIEXEC) + " -np 2 --oversubscribe" + root + " ";
     const auto rows = [](const fs::path& csv) {
@@ -274,12 +283,8 @@ TEST(Cli, MpiSweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
                                 out.string() + " > " + out.string() + ".log 2>&1 & pid=$!; n=0; while [ \"$(cat '" +
                                 (out / "summary.csv").string() + "' 2> /dev/null | wc -l)\" -lt 4 ] && [ $n -lt 3000 ]; do " +
                                 "sleep 0.02; n=$((n + 1)); done; " + kill + "; wait $pid; echo $?";
-        FILE* p = popen(cmd.c_str(), "r");
-        std::string status;
-        std::array<char, 256> buf{};
-        while (p && fgets(buf.data(), buf.size(), p)) status += buf.data();
-        if (p) pclose(p);
-        return std::make_pair(status.empty() ? -1 : std::stoi(status), readFile(out.string() + ".log"));
+        const int status = echoedStatus(cmd);
+        return std::make_pair(status, readFile(out.string() + ".log"));
     };
     for (const bool through_mpirun : {false, true}) {
         const fs::path out = scratch(through_mpirun ? "mpi_signalled_mpirun" : "mpi_signalled_ranks");
@@ -363,15 +368,8 @@ Rows timeseriesRows(const fs::path& dir) {
 // The program with these arguments sent SIGTERM after `seconds`: its exit
 // status (−1 if it could not be started).
 int statusWhenSignalled(const std::string& args, double seconds) {
-    const std::string cmd = std::string(CATAPULT_BINARY) + " " + args + " > /dev/null 2>&1 & pid=$!; sleep " +
-                            std::to_string(seconds) + "; kill -TERM $pid; wait $pid; echo $?";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    std::array<char, 256> buf{};
-    std::string out;
-    while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-    pclose(p);
-    return out.empty() ? -1 : std::stoi(out);
+    return echoedStatus(std::string(CATAPULT_BINARY) + " " + args + " > /dev/null 2>&1 & pid=$!; sleep " +
+                        std::to_string(seconds) + "; kill -TERM $pid; wait $pid; echo $?");
 }
 
 // No file of the folder is a temporary left half-written.
@@ -456,15 +454,7 @@ TEST(Cli, CalibrateRefusesAPressDepthOutsideTheSection) {
 // status 143, the finished cases recorded (summary.csv, their folders), the
 // interrupted ones not, and --resume runs the rest.
 TEST(Cli, SweepSignalledMidRunKeepsItsFinishedCasesAndResumes) {
-    const std::string study = scratch("many_cases.xml").string();
-    {
-        std::ofstream f(study);
-        f << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<study model=\"" << kModel << "\" fidelity=\"reduced\">\n";
-        for (int i = 0; i < 30; ++i)
-            f << "  <case name=\"c" << i << "\"><set path=\"launch_bar@angle\" value=\"" << 30 + 0.5 * i
-              << " deg\"/></case>\n";
-        f << "</study>\n";
-    }
+    const std::string study = thirtyCaseStudy("many_cases.xml");
     const fs::path out = scratch("many_cases_out");
     EXPECT_EQ(statusWhenSignalled("sweep " + study + " --jobs 2 --quiet --out " + out.string(), 1.5), 143);
     int recorded = 0;
@@ -494,13 +484,7 @@ int statusWhenSignalledAtLines(const std::string& args, const fs::path& file, in
                             "while [ \"$(cat '" + file.string() + "' 2> /dev/null | wc -l)\" -lt " + std::to_string(lines) +
                             " ] && [ $n -lt 3000 ] && kill -0 $pid 2> /dev/null; do sleep 0.02; n=$((n + 1)); done; " +
                             "kill -TERM $pid; wait $pid; echo $?";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    std::array<char, 256> buf{};
-    std::string out;
-    while (fgets(buf.data(), buf.size(), p)) out += buf.data();
-    pclose(p);
-    return out.empty() ? -1 : std::stoi(out);
+    return echoedStatus(cmd);
 }
 
 // An optimisation signalled mid-solve keeps the launches that ended

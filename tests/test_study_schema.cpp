@@ -25,27 +25,14 @@
 #include "study/optimization_file.h"
 #include "study/study_file.h"
 #include "tests/scratch_files.h"
+#include "tests/shell_command.h"
 
 namespace catapult {
 namespace {
 
-struct Command {
-    std::string output;
-    int status = -1;
-};
-
-Command shell(const std::string& cmd) {
-    Command c;
-    FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-    if (!p) return c;
-    char buf[4096];
-    while (std::fgets(buf, sizeof buf, p)) c.output += buf;
-    const int raw = pclose(p);
-    c.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-    return c;
-}
-
-bool haveXmllint() { return shell("command -v xmllint").status == 0; }
+using test_files::Command;
+using test_files::haveXmllint;
+using test_files::shell;
 
 std::string scratchFile(const std::string& name, const std::string& text) {
     const std::string path = test_files::scratch("study_schema", name).string();
