@@ -281,10 +281,9 @@ public:
                                                                  : open01();
                 draws[i][k] = laws[i].quantile(std::min(u, std::nextafter(1.0, 0.0)));
             }
-            std::vector<double> x = draws[i];
             double mean = 0, ss = 0;
-            for (double d : x) mean += d / static_cast<double>(n);
-            for (double d : x) ss += (d - mean) * (d - mean);
+            for (double d : draws[i]) mean += d / static_cast<double>(n);
+            for (double d : draws[i]) ss += (d - mean) * (d - mean);
             m.vary[i].mean = mean;
             m.vary[i].sd = n > 1 ? std::sqrt(ss / static_cast<double>(n - 1)) : 0.0;
         }

@@ -17,62 +17,50 @@ using schema::Attribute;
 using schema::Element;
 using schema::Kind;
 
-Attribute text(std::string name, std::string meaning, bool required = false) {
+// The fields every kind shares.
+Attribute attribute(std::string name, Kind kind, std::string meaning, bool required, std::string default_note = {}) {
     Attribute a;
     a.name = std::move(name);
-    a.kind = Kind::Text;
+    a.kind = kind;
     a.required = required;
     a.meaning = std::move(meaning);
+    a.default_note = std::move(default_note);
     return a;
+}
+
+Attribute text(std::string name, std::string meaning, bool required = false) {
+    return attribute(std::move(name), Kind::Text, std::move(meaning), required);
 }
 
 // A number whose unit the context sets (a model path's, a metric's).
 Attribute quantity(std::string name, std::string meaning, std::string unit_note, bool required,
                    std::string default_note = {}) {
-    Attribute a;
-    a.name = std::move(name);
-    a.kind = Kind::Real;
-    a.required = required;
-    a.meaning = std::move(meaning);
+    Attribute a = attribute(std::move(name), Kind::Real, std::move(meaning), required, std::move(default_note));
     a.unit_note = std::move(unit_note);
-    a.default_note = std::move(default_note);
     return a;
 }
 
 // A dimensionless number > 0 (a solver's setting).
 Attribute positive(std::string name, std::string meaning, std::string default_note, double max = 0) {
-    Attribute a;
-    a.name = std::move(name);
-    a.kind = Kind::Real;
-    a.meaning = std::move(meaning);
+    Attribute a = attribute(std::move(name), Kind::Real, std::move(meaning), false, std::move(default_note));
     a.min = {0, true};
     if (max > 0) a.max = {max, false};
-    a.default_note = std::move(default_note);
     return a;
 }
 
 Attribute integer(std::string name, std::string meaning, double min, double max, bool required,
                   std::string default_note = {}) {
-    Attribute a;
-    a.name = std::move(name);
-    a.kind = Kind::Integer;
-    a.required = required;
-    a.meaning = std::move(meaning);
+    Attribute a = attribute(std::move(name), Kind::Integer, std::move(meaning), required, std::move(default_note));
     a.min = {min, false};
     if (max < std::numeric_limits<double>::infinity()) a.max = {max, false};
-    a.default_note = std::move(default_note);
     return a;
 }
 
 Attribute choice(std::string name, std::vector<std::string> words, std::string meaning, bool required,
                  std::string default_word = {}) {
-    Attribute a;
-    a.name = std::move(name);
-    a.kind = Kind::Choice;
-    a.required = required;
+    Attribute a = attribute(std::move(name), Kind::Choice, std::move(meaning), required);
     a.choices = std::move(words);
     a.default_choice = std::move(default_word);
-    a.meaning = std::move(meaning);
     return a;
 }
 

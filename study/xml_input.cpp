@@ -37,6 +37,14 @@ namespace {
 
 bool xmlOwn(std::string_view name) { return name.substr(0, 5) == "xmlns" || name.substr(0, 4) == "xsi:"; }
 
+// A reader asking its table for an attribute the table lacks is the
+// reader's mistake, not the user's.
+const schema::Attribute& entry(const schema::Element& table, const char* attribute) {
+    const schema::Attribute* a = table.attribute(attribute);
+    if (!a) throw std::logic_error(std::string("<") + table.name + "> has no table entry '" + attribute + "'");
+    return *a;
+}
+
 }  // namespace
 
 void XmlInput::allow(const tinyxml2::XMLElement* e, const schema::Element& table) const {
@@ -49,8 +57,7 @@ void XmlInput::allow(const tinyxml2::XMLElement* e, const schema::Element& table
 
 int XmlInput::integer(const tinyxml2::XMLElement* e, const schema::Element& table, const char* attribute,
                       const std::string& why) const {
-    const schema::Attribute* a = table.attribute(attribute);
-    if (!a) throw std::logic_error(std::string("<") + table.name + "> has no table entry '" + attribute + "'");
+    const schema::Attribute* a = &entry(table, attribute);
     const std::string text = required(e, attribute, a->meaning);
     try {
         return schema::readInteger(*a, text);
@@ -60,8 +67,7 @@ int XmlInput::integer(const tinyxml2::XMLElement* e, const schema::Element& tabl
 }
 
 double XmlInput::plainNumber(const tinyxml2::XMLElement* e, const schema::Element& table, const char* attribute) const {
-    const schema::Attribute* a = table.attribute(attribute);
-    if (!a) throw std::logic_error(std::string("<") + table.name + "> has no table entry '" + attribute + "'");
+    const schema::Attribute* a = &entry(table, attribute);
     const std::string text = required(e, attribute, a->meaning);
     try {
         return schema::readReal(*a, text);
